@@ -21,3 +21,4 @@ rule all:
         profile_targets(),
         pareto_targets(),
         res("evaluation", "reference_designs.parquet"),
+        representatives_targets(),

@@ -42,7 +42,8 @@ def point_evaluator(args):
 
         cfg = load_config(ROOT / "config" / "config.yaml")
         s = parse_settings(cfg)
-        return evaluate_design, ScenarioSetup.from_config(cfg), s, f"vehicle evaluate_design ({ROOT}/config)"
+        setup = ScenarioSetup.from_config(cfg, fidelity=s.fidelity)
+        return evaluate_design, setup, s, f"vehicle evaluate_design ({ROOT}/config, {s.fidelity} fidelity)"
     from bogiesim.optimise.testproblem import TestProblemSetup, calibrate_work, evaluate_design
 
     s = parse_settings({"optimisation": {"problem": "test"}})

@@ -11,8 +11,9 @@ Prints
   6. where the time goes: cost of one right-hand side, of its creep-force calls, and of the indices.
 
 Usage: python benchmarks/simulator.py [--config config/config.yaml] [--designs 8] [--baseline-time 0.02]
-       python benchmarks/simulator.py --study [--lengths-km 2 4 8] [--seeds 2024 7 11 12] [--no-step]
-           (length and step convergence study of Table 3's designs)
+       python benchmarks/simulator.py --study [--seeds 2024 7 11 12] [--random-designs 12] [--no-step]
+           (length convergence at the config's reference and search lengths, Table 3 + random designs;
+            step convergence of Table 3's designs)
        python benchmarks/simulator.py --a-high-estimators [--lengths-km 4 8 16] [--seeds ...]
            (length convergence of alternative A_high statistics)
 """
@@ -71,7 +72,7 @@ import resource, sys, json
 from bogiesim.config import load_config
 from bogiesim.scenarios import ScenarioSetup, evaluate_design, reference_designs
 cfg = load_config(sys.argv[1])
-setup = ScenarioSetup.from_config(cfg)
+setup = ScenarioSetup.from_config(cfg, fidelity=sys.argv[2])
 for x in reference_designs(cfg).values():
     evaluate_design(x, setup)
 print(json.dumps({"maxrss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
@@ -154,92 +155,133 @@ def profile_rhs(setup, n=20000):
     return best(loop_rhs, *a), best(loop_rhs, *a_lin), best(loop_creep, ct.data, ct.grid, cd[4:])
 
 
-def length_study(cfg0, lengths=(2000.0, 4000.0, 8000.0), seeds=None):
-    """Length convergence of the four objectives for Table 3's designs.
+STUDY_SCENARIOS = ("W_low", "A_high", "wear")
 
-    One run per design, scenario and seed at the longest length; the shorter lengths are its first L metres
-    after the lead-in. That is exactly what a shorter scenario runs: every scenario's track is cut from one
-    fixed-length realisation (scenarios.REALISATION_M), so doubling length_m measures further along the same
-    track. WNI is per km (the integral grows with the length by definition). Returns
-    {seed: {design: {objective: {L: value}}}}.
+
+def study_designs(cfg, n_random=12, seed=5):
+    """Table 3's designs plus ``n_random`` uniform in Table 1's box (seeded): the convergence study's set."""
+    from bogiesim.optimise.variables import table1_bounds_si
+    from bogiesim.scenarios import reference_designs
+
+    designs = dict(reference_designs(cfg))
+    lo, hi = table1_bounds_si()
+    rng = np.random.default_rng(seed)
+    for i in range(n_random):
+        designs[f"u{i}"] = lo + (hi - lo) * rng.random(lo.size)
+    return designs
+
+
+def length_study(cfg0, seeds=None, n_random=12):
+    """Length convergence of the four objectives at the config's reference and search lengths.
+
+    For each seed and scenario, one run per design at twice the reference ``length_m``; every shorter length
+    is its first L metres after the lead-in, which is exactly what a run of length L measures (each
+    scenario's track is cut from one fixed realisation, scenarios.REALISATION_M; a search run measures the
+    first ``search_length_m`` of the reference run's track). Lengths: the search length, the reference
+    length / 8, / 4, / 2, the reference length and its double. Returns ({seed: {design: {objective: {L:
+    value}}}}, {scenario: (search, reference)}).
     """
     import copy
     from dataclasses import replace
 
-    from bogiesim.scenarios import ScenarioSetup, reference_designs, run_scenario, scenario_indices
+    from bogiesim.scenarios import ScenarioSetup, resolve_fidelity, run_scenario, scenario_indices
 
-    refs = reference_designs(cfg0)
+    designs = study_designs(cfg0, n_random)
     seeds = seeds or [int(cfg0["scenarios"]["seed"])]
-    lmax = max(lengths)
+    ref = resolve_fidelity(cfg0["scenarios"], "reference")
+    sea = resolve_fidelity(cfg0["scenarios"], "search")
+    spans = {k: (float(sea[k]["length_m"]), float(ref[k]["length_m"])) for k in STUDY_SCENARIOS}
     out = {}
     for seed in seeds:
         cfg = copy.deepcopy(cfg0)
+        cfg["scenarios"] = copy.deepcopy(ref)
         cfg["scenarios"]["seed"] = seed
-        for k in ("W_low", "A_high", "wear"):
-            cfg["scenarios"][k]["length_m"] = lmax
-        setup = ScenarioSetup.from_config(cfg, scenarios=("W_low", "A_high", "wear"))
+        for k in STUDY_SCENARIOS:
+            cfg["scenarios"][k]["length_m"] = 2 * spans[k][1]
+        setup = ScenarioSetup.from_config(cfg, scenarios=STUDY_SCENARIOS)
         out[seed] = {}
-        for n, x in refs.items():
+        for n, x in designs.items():
             row = {}
             for name, sc in setup.scenarios.items():
                 res = run_scenario(x, setup, name)
                 if res.status != "ok":
-                    raise RuntimeError(f"design {n}, scenario {name}: {res.status}")
-                for L in lengths:
+                    print(f"   seed {seed}, design {n}, scenario {name}: {res.status} (left out)")
+                    row = None
+                    break
+                L_s, L_r = spans[name]
+                for L in sorted({L_s, L_r / 8, L_r / 4, L_r / 2, L_r, 2 * L_r}):
                     t0 = sc.t_measure[0]
                     vals = scenario_indices(name, res, replace(sc, t_measure=(t0, t0 + L / sc.speed)), setup)
-                    if "WNI" in vals:
-                        vals["WNI"] /= L / 1000.0
                     for q, v in vals.items():
                         row.setdefault(q, {})[L] = v
-            out[seed][n] = row
-    return out
+            if row is not None:
+                out[seed][n] = row
+    return out, spans
 
 
-def print_length_study(out, lengths):
+_OBJ_SCENARIO = {"W_low": "W_low", "A_high": "A_high", "CSI": "wear", "WNI": "wear"}
+
+
+def print_length_study(out, spans):
+    from scipy.stats import spearmanr
+
     from bogiesim.scenarios import OBJECTIVE_NAMES
 
-    seeds = list(out)
-    print(f"length study (nested lengths {', '.join(f'{L / 1e3:g}' for L in lengths)} km; WNI per km)")
-    for seed in seeds:
-        print(f" seed {seed}: value at each length [relative change on doubling, %]")
+    for seed, rows in out.items():
+        print(f" seed {seed}, {len(rows)} designs (Table 3 + uniform in Table 1's box); WNI per km")
+        print("   objective: |change| % on doubling, mean / max over designs, at each length (km)")
         for q in OBJECTIVE_NAMES:
-            for n, row in out[seed].items():
-                v = [row[q][L] for L in lengths]
-                ch = "  ".join(f"{(b / a - 1) * 100:+6.2f}" for a, b in zip(v, v[1:], strict=False))
-                print(f"   {q:<6} {n}: " + " ".join(f"{a:9.4g}" for a in v) + f"   [{ch}]")
-    if len(seeds) > 1:
-        print(f" over {len(seeds)} seeds: mean |change on doubling| % (max), per doubling step")
+            L_s, L_r = spans[_OBJ_SCENARIO[q]]
+            Ls = sorted({L_r / 8, L_r / 4, L_r / 2, L_r, 2 * L_r})
+            cols = []
+            for a, b in zip(Ls, Ls[1:], strict=False):
+                ch = np.array([abs(r[q][b] / r[q][a] - 1) * 100 for r in rows.values()])
+                cols.append(f"{a / 1e3:g}->{b / 1e3:g}: {ch.mean():.2f} / {ch.max():.2f}")
+            print(f"   {q:<6} " + "   ".join(cols))
+        print("   at the config's lengths:")
         for q in OBJECTIVE_NAMES:
-            for n in out[seeds[0]]:
-                cols = []
-                for a, b in zip(lengths, lengths[1:], strict=False):
-                    r = np.array([abs(out[s][n][q][b] / out[s][n][q][a] - 1) * 100 for s in seeds])
-                    cols.append(f"{r.mean():5.2f} ({r.max():5.2f})")
-                cv = [
-                    np.std([out[s][n][q][L] for s in seeds], ddof=1)
-                    / np.mean([out[s][n][q][L] for s in seeds])
-                    * 100
-                    for L in lengths
-                ]
-                print(
-                    f"   {q:<6} {n}: "
-                    + "  ".join(cols)
-                    + "   seed-to-seed CV % at each length: "
-                    + " ".join(f"{c:.2f}" for c in cv)
-                )
+            L_s, L_r = spans[_OBJ_SCENARIO[q]]
+            ch = np.array([abs(r[q][2 * L_r] / r[q][L_r] - 1) * 100 for r in rows.values()])
+            dev = np.array([r[q][L_s] / r[q][L_r] - 1 for r in rows.values()]) * 100
+            rho = spearmanr([r[q][L_s] for r in rows.values()], [r[q][L_r] for r in rows.values()])[0]
+            worst = list(rows)[int(np.argmax(ch))]
+            print(
+                f"   {q:<6} reference {L_r / 1e3:g} km -> {2 * L_r / 1e3:g} km: |change| mean "
+                f"{ch.mean():.2f} %, "
+                f"max {ch.max():.2f} % ({worst}); search {L_s / 1e3:g} km vs reference: mean |dev| "
+                f"{np.abs(dev).mean():.2f} %, max {np.abs(dev).max():.2f} %, Spearman {rho:.3f}"
+            )
+        print("   per design: search / reference / doubled reference")
+        for n, r in rows.items():
+            cells = []
+            for q in OBJECTIVE_NAMES:
+                L_s, L_r = spans[_OBJ_SCENARIO[q]]
+                cells.append(f"{q} {r[q][L_s]:.4g} / {r[q][L_r]:.4g} / {r[q][2 * L_r]:.4g}")
+            print(f"   {n:<4} " + "; ".join(cells))
+    if len(out) > 1:
+        print(
+            f" over {len(out)} seeds, designs in every seed: value at the reference length, CV across seeds %"
+        )
+        common = set.intersection(*(set(r) for r in out.values()))
+        for q in OBJECTIVE_NAMES:
+            L_r = spans[_OBJ_SCENARIO[q]][1]
+            cv = [np.std([out[s][n][q][L_r] for s in out], ddof=1) / np.mean([out[s][n][q][L_r] for s in out])
+                  for n in sorted(common)]  # fmt: skip
+            print(f"   {q:<6} mean {np.mean(cv) * 100:.2f} %, max {np.max(cv) * 100:.2f} %")
 
 
-def study(config_path, lengths=(2000.0, 4000.0, 8000.0), seeds=None, step=True):
-    """Convergence study: scenario length (nested, see length_study) and step (h, h/2) for Table 3's designs,
-    printing the relative change of every objective (WNI per km) and constraint."""
+def study(config_path, seeds=None, step=True, n_random=12):
+    """Convergence study: scenario length (see length_study) and step (h, h/2, search lengths) for Table 3's
+    designs, printing the relative change of every objective and constraint."""
     import copy
 
     from bogiesim.config import load_config
     from bogiesim.scenarios import ScenarioSetup, evaluate_design, reference_designs
 
     cfg0 = load_config(config_path)
-    print_length_study(length_study(cfg0, lengths, seeds), lengths)
+    t0 = time.perf_counter()
+    print_length_study(*length_study(cfg0, seeds, n_random))
+    print(f" ({time.perf_counter() - t0:.0f} s)")
     if not step:
         return
     refs = reference_designs(cfg0)
@@ -247,7 +289,7 @@ def study(config_path, lengths=(2000.0, 4000.0, 8000.0), seeds=None, step=True):
     def run(step):
         cfg = copy.deepcopy(cfg0)
         cfg["simulation"]["step_ms"] = step
-        setup = ScenarioSetup.from_config(cfg)
+        setup = ScenarioSetup.from_config(cfg, fidelity="search")
         out = {}
         for n, x in refs.items():
             r = evaluate_design(x, setup)
@@ -255,7 +297,7 @@ def study(config_path, lengths=(2000.0, 4000.0, 8000.0), seeds=None, step=True):
         return out
 
     h = float(cfg0["simulation"]["step_ms"])
-    print(f"step study ({h} -> {h / 2} ms):")
+    print(f"step study ({h} -> {h / 2} ms, search lengths):")
     a, b = run(h), run(h / 2)
     for n in a:
         rel = np.abs(a[n] / b[n] - 1) * 100
@@ -326,7 +368,10 @@ def main(argv=None):
         "--baseline-time", type=float, default=0.02, help="simulated s for the solve_ivp baseline"
     )
     ap.add_argument("--study", action="store_true", help="run the length and step convergence study instead")
-    ap.add_argument("--lengths-km", type=float, nargs="+", default=[2.0, 4.0, 8.0], help="study lengths")
+    ap.add_argument(
+        "--lengths-km", type=float, nargs="+", default=[4.0, 8.0, 16.0], help="--a-high-estimators lengths"
+    )
+    ap.add_argument("--random-designs", type=int, default=12, help="study: designs uniform in Table 1's box")
     ap.add_argument("--seeds", type=int, nargs="+", help="study seeds (default: the config's)")
     ap.add_argument("--no-step", action="store_true", help="study: skip the step (h, h/2) part")
     ap.add_argument("--a-high-estimators", action="store_true", help="compare A_high statistics in length")
@@ -337,7 +382,7 @@ def main(argv=None):
         )
         return
     if args.study:
-        study(args.config, tuple(L * 1e3 for L in args.lengths_km), args.seeds, not args.no_step)
+        study(args.config, args.seeds, not args.no_step, args.random_designs)
         return
 
     from bogiesim.config import load_config
@@ -353,8 +398,9 @@ def main(argv=None):
 
     cfg = load_config(args.config)
     t0 = time.perf_counter()
-    setup = ScenarioSetup.from_config(cfg)
+    setup = ScenarioSetup.from_config(cfg, fidelity="search")  # what NSGA-II evaluates
     print(f"setup (contact tables, creep table, irregularities): {time.perf_counter() - t0:.2f} s")
+    print("search fidelity (NSGA-II's scenario lengths) unless a line says otherwise")
     refs = reference_designs(cfg)
     xD = refs.get("D", setup.vehicle.design())
     warmup(setup)
@@ -391,6 +437,13 @@ def main(argv=None):
     print(
         f"\n2. evaluate_design, one core: median {np.median(walls):.3f} s, {len(walls)} designs (target 1 s)"
     )
+    ref_setup = ScenarioSetup.from_config(cfg, fidelity="reference")
+    ref_walls = [evaluate_design(x, ref_setup).wall_time for x in refs.values() or [xD]]
+    lengths = ", ".join(
+        f"{k} {(sc.t_measure[1] - sc.t_measure[0]) * sc.speed / 1e3:g} km"
+        for k, sc in ref_setup.scenarios.items()
+    )
+    print(f"   reference fidelity ({lengths}): median {np.median(ref_walls):.2f} s per design")
 
     # 3. batch speed-up
     rng = np.random.default_rng(0)
@@ -432,8 +485,10 @@ def main(argv=None):
         )
 
     # 5. memory
-    mem = _run_py(MEMORY_CODE, args.config)
+    mem = _run_py(MEMORY_CODE, args.config, "search")
     print(f"\n5. peak RSS of a process evaluating Table 3 designs: {mem['maxrss_MB']:.0f} MB (target <= 500)")
+    mem = _run_py(MEMORY_CODE, args.config, "reference")
+    print(f"   at the reference fidelity: {mem['maxrss_MB']:.0f} MB")
 
     # 6. profile
     t_rhs, t_lin, t_creep = profile_rhs(setup)

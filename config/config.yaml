@@ -151,11 +151,12 @@ vehicle:
 scenarios:
   seed: 2024                  # one irregularity realisation per scenario (seed + 101 k), shared by all designs
   irregularity: {dx_m: 0.25, wavelength_min_m: 2.0, wavelength_max_m: 200.0, ramp_m: 100.0}
-  W_low: {pair: NW-MR, speed_kmh: 250.0, lead_in_m: 1500.0, length_m: 2000.0}
+  W_low: {pair: NW-MR, speed_kmh: 250.0, lead_in_m: 1500.0, length_m: 16000.0, search_length_m: 2000.0}
   # A_high = mean over EN 14363 500 m sections of the max 100 m sliding RMS; section_m: 0 gives the
   # paper's literal maximum over the whole run, which keeps growing with the length (extreme value)
-  A_high: {pair: WW-SR, speed_kmh: 400.0, lead_in_m: 300.0, length_m: 4000.0, section_m: 500.0}
-  wear: {pair: NW-SR, speed_kmh: 300.0, lead_in_m: 300.0, length_m: 4000.0}   # CSI and WNI
+  A_high:
+    {pair: WW-SR, speed_kmh: 400.0, lead_in_m: 300.0, length_m: 160000.0, search_length_m: 4000.0, section_m: 500.0}
+  wear: {pair: NW-SR, speed_kmh: 300.0, lead_in_m: 300.0, length_m: 64000.0, search_length_m: 4000.0}  # CSI, WNI
   curve:
     pair: NW-SR
     radius_m: 5000.0

@@ -6,9 +6,9 @@ results: results/quick
 
 # simulator scenarios, shortened (bogiesim.scenarios): a quick look, not converged
 scenarios:
-  W_low: {lead_in_m: 250.0, length_m: 500.0}
-  A_high: {lead_in_m: 250.0, length_m: 500.0}
-  wear: {lead_in_m: 250.0, length_m: 500.0}
+  W_low: {lead_in_m: 250.0, length_m: 500.0, search_length_m: 500.0}
+  A_high: {lead_in_m: 250.0, length_m: 500.0, search_length_m: 500.0}
+  wear: {lead_in_m: 250.0, length_m: 500.0, search_length_m: 500.0}
   curve: {transition_m: 200.0, circular_m: 500.0, settle_m: 150.0}
 
 # optimisation and clustering, small (the default config is the paper's 1500 x 12)

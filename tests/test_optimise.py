@@ -214,6 +214,7 @@ def test_killed_subprocess_resumes_to_the_same_front(tmp_path):
         ({"generations": 0}, ["optimisation.generations = 0"]),
         ({"backend": "mpi"}, ["optimisation.backend = 'mpi'"]),
         ({"problem": "dtlz"}, ["optimisation.problem = 'dtlz'"]),
+        ({"fidelity": "coarse"}, ["optimisation.fidelity = 'coarse'"]),
         ({"populaton": 10}, ["optimisation.populaton", "not known"]),
     ],
 )

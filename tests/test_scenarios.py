@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def short_config(length=500.0, step_ms=5.0):
     cfg = load_config(ROOT / "config" / "config.yaml")
     for name in ("W_low", "A_high", "wear"):
-        cfg["scenarios"][name].update(lead_in_m=250.0, length_m=length)
+        cfg["scenarios"][name].update(lead_in_m=250.0, length_m=length, search_length_m=length)
     cfg["scenarios"]["curve"].update(transition_m=150.0, circular_m=400.0, settle_m=100.0)
     cfg["simulation"]["step_ms"] = step_ms
     return cfg
@@ -170,56 +170,44 @@ def test_a_high_length_must_be_whole_sections():
 
 
 @pytest.mark.slow
-def test_objectives_converge_in_length_design_D():
-    """Length convergence (issue 4) on the config's realisation, design D, nested lengths (each a prefix of
-    one 16 km run, which is what a shorter scenario runs). W_low and WNI per km: < 2 % on doubling the
-    config's length. A_high (mean of 500 m section maxima) and CSI converge as 1/sqrt(length): < 2 % from
-    8 to 16 km here (over other seeds and designs the 8 -> 16 km change is 0.7-2.7 %; see config comment).
-    The plain maximum of the sliding RMS instead keeps growing with the length (extreme value)."""
+def test_reference_lengths_are_converged():
+    """Issue 4's criterion on the config's track: doubling each scenario's reference length_m changes no
+    objective of Table 3's designs by 2 % or more (nested lengths: each a prefix of one run at twice the
+    length, which is what the shorter scenario runs; the study over more designs and seeds is
+    benchmarks/simulator.py --study). The plain maximum of the sliding RMS instead keeps growing with the
+    length (an extreme value), which is why A_high is a mean over 500 m sections."""
     from dataclasses import replace
 
     from bogiesim.indices.frame_acceleration import bandpass, dominant_frequency, sliding_rms
-    from bogiesim.scenarios import _cols, run_scenario, scenario_indices
+    from bogiesim.scenarios import _cols, _window, resolve_fidelity, run_scenario, scenario_indices
 
     cfg = load_config(ROOT / "config" / "config.yaml")
+    cfg["scenarios"] = resolve_fidelity(cfg["scenarios"], "reference")
     base = {k: float(cfg["scenarios"][k]["length_m"]) for k in ("W_low", "A_high", "wear")}
-    lengths = {"W_low": [base["W_low"], 2 * base["W_low"]], "A_high": [8e3, 16e3], "wear": [8e3, 16e3]}
-    lengths["wear"] = [base["wear"], 2 * base["wear"], 8e3, 16e3]
-    for k, Ls in lengths.items():
-        cfg["scenarios"][k]["length_m"] = max(Ls)
-    setup = ScenarioSetup.from_config(cfg, scenarios=("W_low", "A_high", "wear"))
-    x = reference_designs(cfg)["D"]
-    val = {}
-    plain_max = []
-    for name, Ls in lengths.items():
-        sc = setup.scenarios[name]
-        res = run_scenario(x, setup, name)
-        assert res.status == "ok"
-        for L in Ls:
+    for k, L in base.items():
+        cfg["scenarios"][k]["length_m"] = 2 * L
+    setup = ScenarioSetup.from_config(cfg, scenarios=tuple(base))
+    fs = 1 / setup.out_dt
+    changes = {}
+    for n, x in reference_designs(cfg).items():
+        for name, L in base.items():
+            sc = setup.scenarios[name]
+            res = run_scenario(x, setup, name)
+            assert res.status == "ok", (n, name, res.status)
             t0 = sc.t_measure[0]
-            v = scenario_indices(name, res, replace(sc, t_measure=(t0, t0 + L / sc.speed)), setup)
-            if "WNI" in v:
-                v["WNI"] /= L / 1e3
-            for q, vq in v.items():
-                val.setdefault(q, {})[L] = vq
-        if name == "A_high":
-            t = res.out[:, 0]
-            a = res.out[t >= sc.t_measure[0], _cols("acc_frame_")[0]]
-            bp = bandpass(a, 1 / setup.out_dt, dominant_frequency(a, 1 / setup.out_dt))
-            rms = sliding_rms(bp, 1 / setup.out_dt, sc.speed)
-            plain_max = [rms[: int(L / 10) - 9].max() for L in (500.0, 2e3, 8e3, 16e3)]
-
-    def change(q, a, b):
-        return abs(val[q][b] / val[q][a] - 1)
-
-    assert change("W_low", base["W_low"], 2 * base["W_low"]) < 0.02
-    assert change("WNI", base["wear"], 2 * base["wear"]) < 0.02
-    assert change("A_high", 8e3, 16e3) < 0.02
-    assert change("CSI", 8e3, 16e3) < 0.02
-    # the extreme value grows: 500 m -> 16 km raises the plain maximum; and a maximum over the whole run
-    # can never be below the mean of its 500 m section maxima (how much above depends on the realisation)
+            short = scenario_indices(name, res, replace(sc, t_measure=(t0, t0 + L / sc.speed)), setup)
+            full = scenario_indices(name, res, sc, setup)
+            for q in short:
+                changes[(n, q)] = abs(full[q] / short[q] - 1)
+            if name == "A_high" and n == "D":
+                a = _window(res, sc)[:, _cols("acc_frame_")[0]]
+                rms = sliding_rms(bandpass(a, fs, dominant_frequency(a, fs)), fs, sc.speed)
+                plain_max = [rms[: int(m / 10) - 9].max() for m in (500.0, 2e3, 2 * L)]
+                mean_of_sections = full["A_high"]
+    worst = max(changes, key=changes.get)
+    assert changes[worst] < 0.02, (worst, changes[worst])
     assert plain_max[-1] > 1.1 * plain_max[0]
-    assert plain_max[-1] >= val["A_high"][16e3]
+    assert plain_max[-1] >= mean_of_sections
 
 
 def test_a_high_section_length_is_a_config_value():

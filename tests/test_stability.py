@@ -87,9 +87,12 @@ def test_the_chosen_step_keeps_a_stiff_design_stable(setup):
 
 def test_dense_output_matches_a_fine_step_run(setup):
     """Output times inside a step (h = 4 ms, outputs every 5 ms: four in five inside a step) come from the
-    dense output. Against a 1 ms reference run, the samples inside steps are as close as those on step
-    starts of the same run (no interpolation artefact: the error is the RK4 step error of the trajectory), the
-    whole 4 ms run is closer than an aligned 5 ms run, and the time stamps are exactly m * 5 ms."""
+    dense output. Against a 1 ms reference run, the body motions sampled inside steps are as close as those
+    on step starts of the same run (within 25 %: the error is the RK4 step error of the trajectory); the
+    wheel-rail forces, which carry the ~100 Hz wheelset modes that a 4 ms step resolves poorly (omega h ~ 2.5,
+    where the cubic Hermite state is no better than the step itself), stay within twice their step-start
+    error (measured 1.4-1.7x). The whole 4 ms run is closer than an aligned 5 ms run, and the time stamps
+    are exactly m * 5 ms. (At the default 5 ms step and 200 Hz every sample is a step start.)"""
     from bogiesim.scenarios import _creep_table
     from bogiesim.vehicle.run import simulate
 
@@ -102,11 +105,12 @@ def test_dense_output_matches_a_fine_step_run(setup):
     assert t.size == runs[1e-3].channel("t").size == 601
     assert np.allclose(t, np.arange(t.size) * 5e-3, rtol=0, atol=1e-12)
     on_step = np.arange(t.size) % 4 == 0  # 20 ms: every 4th output is a step start of the 4 ms run
-    for ch in ("acc_frame_front", "acc_carbody_front", "y_ws0", "Fy_w0L", "Q_w0L"):
+    for ch, factor in (("acc_frame_front", 1.25), ("acc_carbody_front", 1.25), ("y_ws0", 1.25),
+                       ("Fy_w0L", 2.0), ("Q_w0L", 2.0)):  # fmt: skip
         ref = runs[1e-3].channel(ch)
         d4 = runs[4e-3].channel(ch) - ref
         d5 = runs[5e-3].channel(ch) - ref
         inside = np.sqrt(np.mean(d4[~on_step] ** 2))
         aligned = np.sqrt(np.mean(d4[on_step] ** 2))
-        assert inside < 1.25 * aligned + 1e-9 * np.max(np.abs(ref)), (ch, inside, aligned)
+        assert inside < factor * aligned + 1e-9 * np.max(np.abs(ref)), (ch, inside, aligned)
         assert np.sqrt(np.mean(d4**2)) < np.sqrt(np.mean(d5**2)), ch

@@ -73,6 +73,14 @@ def test_real_run_then_only_dependants_rerun(tmp_path):
             f = results / "figures" / f"figure_{n}.{ext}"
             assert f.exists() and f.stat().st_size > 1000, f
     assert not list(results.rglob("*.part*")), "temporary files left behind"
+    # the representatives re-evaluated at the reference fidelity; the quick config's search and reference
+    # lengths are equal, so the optimisation's values come back exactly (same track, same code)
+    from bogiesim.artefacts import read_table
+
+    reps, _ = read_table(results / "evaluation" / "representatives.parquet")
+    assert sorted(reps.design) == ["A", "B", "C", "D"] and set(reps.fidelity) == {"reference"}
+    for q in ("W_low", "A_high", "CSI", "WNI"):
+        assert reps[f"{q}_search"].to_numpy() == pytest.approx(reps[q].to_numpy(), rel=1e-12), q
     # nothing to do on a second run
     res = run(snakemake_args(cfg, "-n", "-c2"))
     assert "Nothing to be done" in res.stdout + res.stderr
@@ -87,6 +95,20 @@ def test_real_run_then_only_dependants_rerun(tmp_path):
     assert jobs.get("profile") == 1, out
     assert jobs.get("contact_table") == 1 and jobs.get("conicity") == 1, out
     assert {"figure_2", "figure_3"} <= set(jobs), out
+    # a reference length reruns the reference evaluations only; a search length reruns the optimisation
+    # (and what depends on it) but not the reference designs
+    cfg3 = quick_config(tmp_path, scenarios={"A_high": {"length_m": 1000.0}})
+    res = run(snakemake_args(cfg3, "-n", "-c2", "--rerun-triggers", "params", "mtime"))
+    out = res.stdout + res.stderr
+    jobs = _job_counts(out)
+    assert {"evaluate_reference_designs", "evaluate_representatives"} <= set(jobs), out
+    assert "optimise" not in jobs, out
+    cfg4 = quick_config(tmp_path, scenarios={"W_low": {"search_length_m": 250.0}})
+    res = run(snakemake_args(cfg4, "-n", "-c2", "--rerun-triggers", "params", "mtime"))
+    out = res.stdout + res.stderr
+    jobs = _job_counts(out)
+    assert {"optimise", "cluster", "evaluate_representatives"} <= set(jobs), out
+    assert "evaluate_reference_designs" not in jobs, out
 
 
 def _job_counts(text):

@@ -158,7 +158,7 @@ def table3_paper_units(table3: pd.DataFrame) -> pd.DataFrame:
     out = table3[["cluster", "n_members", "role"]].copy()
     for v in DESIGN_VARIABLES:
         out[f"{v.name} ({v.unit})"] = table3[v.name] / v.factor
-    units = {"W_low": "W_low (-)", "A_high": "A_high (m/s^2)", "CSI": "CSI (1/m)", "WNI": "WNI (N*s)"}
+    units = {"W_low": "W_low (-)", "A_high": "A_high (m/s^2)", "CSI": "CSI (1/m)", "WNI": "WNI (N*s/km)"}
     for k, col in units.items():
         out[col] = table3[k]
     return out

@@ -6,7 +6,8 @@
   - A_high: EN 14363 simplified bogie-frame lateral acceleration (band-pass f0 +- 2 Hz, 100 m sliding RMS,
             maximum), the worse of the two frames, at 400 km/h on WW-SR (~0.38);
   - CSI and WNI from one run at 300 km/h on NW-SR (~0.18): contact positions of all eight wheels pooled;
-            WNI = integral of |Tx gx| + |Ty gy| summed over all eight wheels over the measured length (N*s);
+            WNI = integral of |Tx gx| + |Ty gy| summed over all eight wheels over the measured length,
+            per km of it (N*s/km; the paper's Eq. 3 over a run of L km is L times this);
   - constraints on the R = 5000 m curve, 120 mm cant, 90 mm cant deficiency (~298 km/h), NW-SR, with
             irregularities, measured on the circular part after it settles: derailment coefficient (max over
             wheels), wheelset lateral force H (N, max over wheelsets), wheel unloading rate (max over wheels),
@@ -15,6 +16,16 @@ Each scenario has one seeded irregularity realisation (TB/T 3352) shared by ever
 numbers). The track is ideal over the first ``ramp_m`` metres and the irregularities fade in over the next
 ``ramp_m``; signals are evaluated over ``length_m`` after ``lead_in_m``. Values come from the config
 sections ``scenarios:`` and ``simulation:`` (lengths, step, output rate), the vehicle from ``vehicle:``.
+
+Two fidelities (``ScenarioSetup.from_config(cfg, fidelity=...)``, see FIDELITIES):
+  - ``reference``: the measured lengths ``length_m``, chosen by the convergence study (benchmarks/simulator.py
+    --study) so that doubling them changes no objective by 2 % or more; what Table 3, ``bogiesim evaluate``
+    and the reference-design evaluation report;
+  - ``search``: the shorter ``search_length_m`` NSGA-II evaluates (about 1 s per design); its measured
+    deviation from the reference objectives is in the config's comments. Each search run measures the first
+    ``search_length_m`` metres of the reference run's track, so the two differ only in how much of one
+    track they average over.
+The objectives do not scale with the length: WNI is quoted per km of measured track (N*s/km).
 
 A run that diverges, leaves the contact table or derails gives a DesignResult with that status, the
 reason, and objectives/constraints = +inf; evaluate_design never raises for a physically bad design.
@@ -52,9 +63,11 @@ __all__ = [
     "OBJECTIVE_NAMES",
     "CONSTRAINT_NAMES",
     "DesignResult",
+    "FIDELITIES",
     "ScenarioSetup",
     "evaluate_design",
     "simulate_batch",
+    "resolve_fidelity",
     "run_scenario",
     "reference_designs",
 ]
@@ -84,8 +97,15 @@ DEFAULT_SCENARIOS = {
     },
 }
 # Every scenario's track is cut from one realisation of this length (its FFT grid, hence each sample, does not
-# depend on the scenario length): doubling length_m extends the measured section along the same track.
-REALISATION_M = 50_000.0
+# depend on the scenario length): doubling length_m extends the measured section along the same track, and a
+# search-fidelity run measures the first part of the reference run's track. Long enough for the convergence
+# study's doubling of the longest reference length (A_high, 160 km).
+REALISATION_M = 330_000.0
+# lead-in + measured length: with the vehicle length, both ramps (<= 2 km each) and the cut's 10 m tail a run
+# stays inside one realisation, so every allowed length nests
+MAX_LENGTH_M = 325_000.0
+FIDELITIES = ("reference", "search")
+WNI_PER_M = 1000.0  # WNI is quoted per this many metres of measured track (per km)
 DEFAULT_SIMULATION = {
     "step_ms": 5.0,
     "stability_h_lambda": DEFAULT_H_LAMBDA,
@@ -96,7 +116,7 @@ DEFAULT_SIMULATION = {
 
 @dataclass
 class DesignResult:
-    """Outcome of one design: objectives [W_low, A_high (m/s^2), CSI (1/m), WNI (N*s)], constraints
+    """Outcome of one design: objectives [W_low, A_high (m/s^2), CSI (1/m), WNI (N*s/km)], constraints
     [derailment coefficient, H (N), unloading rate], status 'ok' | 'diverged' | 'derailed' | 'left_table' |
     'error', the reason, wall time (s). Failed runs carry +inf objectives and constraints."""
 
@@ -152,10 +172,14 @@ class ScenarioSetup:
     out_dt: float
     lift_time: float
     h_lambda: float = DEFAULT_H_LAMBDA  # |h lambda| bound inside RK4's stability region
+    fidelity: str = "reference"  # which measured lengths (FIDELITIES; module docstring)
 
     @classmethod
-    def from_config(cls, cfg: dict, scenarios: tuple = SCENARIO_NAMES) -> ScenarioSetup:
-        """Build contact tables, layouts and seeded irregularities from a validated config dict."""
+    def from_config(
+        cls, cfg: dict, scenarios: tuple = SCENARIO_NAMES, fidelity: str = "reference"
+    ) -> ScenarioSetup:
+        """Build contact tables, layouts and seeded irregularities from a validated config dict;
+        ``fidelity`` picks the measured lengths (``length_m`` or ``search_length_m``, FIDELITIES)."""
         from .contact.creep.table import get_creep_table
         from .contact.geometry import TrackGeometry, build_contact_table
         from .indices.frame_acceleration import SECTION_M
@@ -163,7 +187,7 @@ class ScenarioSetup:
         from .track import TrackIrregularities, TrackLayout, speed_for_cant_deficiency
 
         vehicle = VehicleParams.from_config(cfg.get("vehicle"))
-        sc = _merge(DEFAULT_SCENARIOS, cfg.get("scenarios") or {})
+        sc = _merge(DEFAULT_SCENARIOS, resolve_fidelity(cfg.get("scenarios") or {}, fidelity))
         sim = _merge(DEFAULT_SIMULATION, cfg.get("simulation") or {})
         h = check_range("simulation.step_ms", sim["step_ms"], 0.05, 5.0) * 1e-3
         fs = check_range("simulation.output_rate_hz", sim["output_rate_hz"], 80.0, 2000.0)
@@ -227,7 +251,7 @@ class ScenarioSetup:
                 speed = check_range(f"scenarios.{name}.speed_kmh", s["speed_kmh"], 1.0, 600.0) * KMH
                 layout = None
                 m0 = check_range(f"scenarios.{name}.lead_in_m", s["lead_in_m"], 0.0, 1e4)
-                m1 = m0 + check_range(f"scenarios.{name}.length_m", s["length_m"], 50.0, 1e5)
+                m1 = m0 + check_range(f"scenarios.{name}.length_m", s["length_m"], 50.0, MAX_LENGTH_M - m0)
                 if name == "A_high":
                     section = check_range("scenarios.A_high.section_m", s.get("section_m", SECTION_M), 0, 1e5)
                     n_sec = (m1 - m0) / section if section > 0 else 1.0
@@ -256,7 +280,38 @@ class ScenarioSetup:
             )
         ct = get_creep_table(nu=vehicle.nu)  # the table is per Poisson ratio (another nu: direct FASTSIM)
         rho = check_range("simulation.stability_h_lambda", sim["stability_h_lambda"], 0.5, 2.8)
-        return cls(vehicle, out, ct.data, ct.grid, h, out_dt, float(sim["lift_time_ms"]) * 1e-3, float(rho))
+        lift = float(sim["lift_time_ms"]) * 1e-3
+        return cls(vehicle, out, ct.data, ct.grid, h, out_dt, lift, float(rho), fidelity)
+
+
+def resolve_fidelity(scenarios_cfg: dict, fidelity: str) -> dict:
+    """A copy of the ``scenarios:`` section with each scenario's ``length_m`` the one ``fidelity`` measures
+    and no ``search_length_m`` left (idempotent; module docstring). The search length may not exceed the
+    reference length: the search run measures the first part of the reference run's track."""
+    if fidelity not in FIDELITIES:
+        raise ConfigError(f"fidelity = {fidelity!r} is not one of {FIDELITIES}")
+    if not isinstance(scenarios_cfg, dict):
+        raise ConfigError(f"config key scenarios must be a mapping, got {type(scenarios_cfg).__name__}")
+    out = {}
+    for name, s in scenarios_cfg.items():
+        if not (isinstance(s, dict) and "search_length_m" in s):
+            out[name] = dict(s) if isinstance(s, dict) else s
+            continue
+        s = dict(s)
+        search = s.pop("search_length_m")
+        ref = s.get("length_m", DEFAULT_SCENARIOS.get(name, {}).get("length_m"))
+        if not isinstance(search, int | float) or isinstance(search, bool) or not search > 0:
+            raise ConfigError(f"scenarios.{name}.search_length_m = {search!r} must be a length > 0 (m)")
+        if ref is not None and search > ref:
+            raise ConfigError(
+                f"scenarios.{name}.search_length_m = {search:g} m is longer than scenarios.{name}.length_m = "
+                f"{ref:g} m: the search run measures the first part of the reference run's track, so it "
+                f"must be at most {ref:g} m"
+            )
+        if fidelity == "search":
+            s["length_m"] = search
+        out[name] = s
+    return out
 
 
 def _nested_irregularities(cls, length: float, dx: float, seed: int, band, tail: float = 10.0) -> object:
@@ -328,9 +383,11 @@ def run_scenario(x, setup: ScenarioSetup, name: str, h: float | None = None) -> 
 
 
 def _window(res: SimResult, sc: Scenario):
+    """The rows of ``res.out`` inside the measured window (a view: the output times increase)."""
     t = res.out[:, 0]
-    m = (t >= sc.t_measure[0] - 1e-9) & (t <= sc.t_measure[1] + 1e-9)
-    return res.out[m]
+    i0 = int(np.searchsorted(t, sc.t_measure[0] - 1e-9, side="left"))
+    i1 = int(np.searchsorted(t, sc.t_measure[1] + 1e-9, side="right"))
+    return res.out[i0:i1]
 
 
 def _cols(prefix):
@@ -360,7 +417,8 @@ def scenario_indices(name: str, res: SimResult, sc: Scenario, setup: ScenarioSet
         wni = ix.wear_number_index(
             w[:, _cols("Fx_")].T, w[:, _cols("xi_")].T, w[:, _cols("Fy_")].T, w[:, _cols("eta_")].T, fs
         )
-        return {"CSI": ix.contact_spreading_index(s), "WNI": wni}
+        measured = (sc.t_measure[1] - sc.t_measure[0]) * sc.speed  # m
+        return {"CSI": ix.contact_spreading_index(s), "WNI": wni * WNI_PER_M / measured}
     if name == "curve":
         Y = w[:, _cols("Y_")].T
         Q = w[:, _cols("Q_")].T
@@ -381,14 +439,15 @@ def evaluate_design(x, setup: ScenarioSetup) -> DesignResult:
     t0 = time.perf_counter()
     x = np.asarray(x, dtype=float)
     vals = {}
-    details = {}
+    details = {"fidelity": setup.fidelity}
     try:
         for name in SCENARIO_NAMES:
             if name not in setup.scenarios:
                 continue
             sc = setup.scenarios[name]
             res = run_scenario(x, setup, name)
-            details[name] = {"status": res.status, "t_end": res.t_end, "h": res.h}
+            length = (sc.t_measure[1] - sc.t_measure[0]) * sc.speed
+            details[name] = {"status": res.status, "t_end": res.t_end, "h": res.h, "length_m": length}
             if res.status != "ok":
                 reason = f"scenario {name} ({sc.pair}, {sc.speed / KMH:.0f} km/h): {res.status} at t = "
                 reason += f"{res.t_end:.3f} s of {sc.duration:.3f} s"
@@ -461,9 +520,9 @@ def simulate_batch(X, setup: ScenarioSetup, n_workers: int | None = None) -> lis
         return pool.map(_eval_worker, list(X), chunksize=1)
 
 
-def results_frame(names, results):
-    """One row per design: name, design (paper units), objectives, constraints, status, reason, wall time
-    (for results/evaluation/reference_designs.parquet)."""
+def results_frame(names, results, fidelity: str = "reference"):
+    """One row per design: name, design (paper units), objectives, constraints, status, reason, wall time,
+    fidelity (for results/evaluation/reference_designs.parquet)."""
     import pandas as pd
 
     from .vehicle.params import design_to_engineering
@@ -475,18 +534,40 @@ def results_frame(names, results):
         row.update(dict(zip(OBJECTIVE_NAMES, r.objectives, strict=True)))
         row.update(dict(zip(CONSTRAINT_NAMES, r.constraints, strict=True)))
         row.update(status=r.status, reason=r.reason, feasible=r.feasible, wall_time_s=r.wall_time)
+        row.update(fidelity=fidelity)
         rows.append(row)
     return pd.DataFrame(rows)
 
 
-def evaluate_reference_designs(cfg: dict, n_workers: int | None = None):
+def evaluate_designs(cfg: dict, designs: dict, n_workers: int | None = None, fidelity: str = "reference"):
+    """Evaluate named SI designs ``{name: x}`` at ``fidelity`` on ``n_workers`` processes; returns
+    :func:`results_frame`."""
+    if not designs:
+        raise ConfigError("evaluate_designs: no design to evaluate")
+    setup = ScenarioSetup.from_config(cfg, fidelity=fidelity)
+    res = simulate_batch(np.array(list(designs.values()), dtype=float), setup, n_workers=n_workers)
+    return results_frame(list(designs), res, fidelity)
+
+
+def evaluate_reference_designs(cfg: dict, n_workers: int | None = None, fidelity: str = "reference"):
     """Evaluate the config's ``reference_designs`` (Table 3); returns :func:`results_frame`."""
     refs = reference_designs(cfg)
     if not refs:
         raise ConfigError("reference_designs: the config lists no design")
-    setup = ScenarioSetup.from_config(cfg)
-    res = simulate_batch(np.array(list(refs.values())), setup, n_workers=n_workers)
-    return results_frame(list(refs), res)
+    return evaluate_designs(cfg, refs, n_workers, fidelity)
+
+
+def compare_fidelities(search, reference, key: str = "design"):
+    """``reference`` (a :func:`results_frame`, pandas) with, per objective, the search-fidelity value
+    (``<objective>_search``, from ``search``, matched on ``key``) and the relative deviation of the search
+    value from the reference one (``<objective>_search_dev``)."""
+    out = reference.copy()
+    s = search.set_index(key)
+    for q in OBJECTIVE_NAMES:
+        v = s.loc[out[key], q].to_numpy(dtype=float)
+        out[f"{q}_search"] = v
+        out[f"{q}_search_dev"] = v / out[q].to_numpy(dtype=float) - 1.0
+    return out
 
 
 def reference_designs(cfg: dict) -> dict:

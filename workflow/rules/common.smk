@@ -1,7 +1,7 @@
 # Shared helpers for the rules: result paths, per-pair track geometry, code hashes.
 from bogiesim.optimise.evaluators import problem_code_modules, problem_config
 from bogiesim.provenance import code_hash
-from bogiesim.scenarios import CONFIG_SECTIONS
+from bogiesim.scenarios import CONFIG_SECTIONS, resolve_fidelity
 
 RESULTS = config["results"]
 ALL_PROFILES = {**config["profiles"], **config.get("user_profiles", {})}
@@ -78,6 +78,14 @@ def figure_options(n):
 CODE_PARETO_PLOTS = code_hash(["bogiesim.plots.pareto", "bogiesim.optimise.variables"])
 
 
+def representatives_targets():
+    """The representatives' reference-fidelity evaluation, for the vehicle problem only."""
+    problem = config.get("optimisation", {}).get("problem", "vehicle")
+    return (
+        [res("evaluation", "representatives.parquet")] if problem == "vehicle" else []
+    )
+
+
 def pareto_targets():
     figs = [
         res("figures", f"figure_{n}.{e}") for n in (4, 5, 6, 7) for e in ("png", "pdf")
@@ -85,6 +93,11 @@ def pareto_targets():
     return figs + [res("clusters", f"table3.{e}") for e in ("parquet", "csv", "md")]
 
 
-def simulator_config():
-    """The config sections the simulator reads (bogiesim.scenarios.CONFIG_SECTIONS), plain and sorted."""
-    return {s: config[s] for s in sorted(CONFIG_SECTIONS) if s in config}
+def simulator_config(fidelity="reference"):
+    """The config sections the simulator reads (bogiesim.scenarios.CONFIG_SECTIONS), plain and sorted,
+    with the scenario lengths of ``fidelity`` only (a changed search length leaves a reference run valid).
+    """
+    out = {s: config[s] for s in sorted(CONFIG_SECTIONS) if s in config}
+    if "scenarios" in out:
+        out["scenarios"] = resolve_fidelity(out["scenarios"], fidelity)
+    return out

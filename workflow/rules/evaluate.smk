@@ -17,3 +17,24 @@ rule evaluate_reference_designs:
         code=CODE_SIMULATOR,
     script:
         "../scripts/evaluate_reference_designs.py"
+
+
+# The Pareto-front representatives (clusters/table3) at the reference fidelity: NSGA-II scored them on the
+# shorter search lengths; this gives their converged objectives beside the search values.
+rule evaluate_representatives:
+    input:
+        res("clusters", "table3.parquet"),
+    output:
+        res("evaluation", "representatives.parquet"),
+    log:
+        res("logs", "evaluate_representatives.log"),
+    benchmark:
+        res("benchmarks", "evaluate_representatives.tsv")
+    conda:
+        "../envs/bogiesim.yaml"
+    threads: workflow.cores
+    params:
+        sections=simulator_config("reference"),
+        code=CODE_SIMULATOR,
+    script:
+        "../scripts/evaluate_representatives.py"

@@ -1,7 +1,9 @@
 """``bogiesim evaluate``: the four objectives and three constraints of one design (paper units in).
 
 Example: ``bogiesim evaluate --Kpx 55.6 --Kpy 9.2 --Csx 320 --Kncsx 11.7 --Csy 20.1 [--config FILE] [--json]``
-(K in kN/mm, C in kN*s/m). Runs the scenarios of the config's ``scenarios:`` section (bogiesim.scenarios).
+(K in kN/mm, C in kN*s/m). Runs the scenarios of the config's ``scenarios:`` section (bogiesim.scenarios)
+at the reference fidelity (the converged ``length_m``, a few seconds) or, with ``--fidelity search``, at the
+shorter ``search_length_m`` NSGA-II evaluates (about 1 s).
 """
 
 from __future__ import annotations
@@ -19,10 +21,17 @@ DESIGN_OPTIONS = (
 DEFAULT_CONFIG = Path("config") / "config.yaml"
 
 
-def add_design_args(p, required: bool = True):
+def add_design_args(p, required: bool = True, fidelity: str = "reference"):
     for flag, _, help_ in DESIGN_OPTIONS:
         p.add_argument(flag, type=float, required=required, help=help_)
     p.add_argument("--config", default=None, help=f"config file (default {DEFAULT_CONFIG})")
+    p.add_argument(
+        "--fidelity",
+        choices=("reference", "search"),
+        default=fidelity,
+        help="scenario lengths: reference = the converged length_m, search = the search_length_m NSGA-II "
+        f"evaluates (default {fidelity})",
+    )
 
 
 def load_cli_config(path):
@@ -68,9 +77,10 @@ def run(args):
 
     cfg = load_cli_config(args.config)
     x = design_from_args(args, cfg)
-    res = evaluate_design(x, ScenarioSetup.from_config(cfg))
+    res = evaluate_design(x, ScenarioSetup.from_config(cfg, fidelity=args.fidelity))
     out = {
         "status": res.status,
+        "fidelity": args.fidelity,
         "reason": res.reason,
         "objectives": dict(zip(OBJECTIVE_NAMES, map(float, res.objectives), strict=True)),
         "constraints": dict(zip(CONSTRAINT_NAMES, map(float, res.constraints), strict=True)),
@@ -81,8 +91,10 @@ def run(args):
     if args.json:
         print(json.dumps(out, indent=2, default=str))
         return 0 if res.status == "ok" else 1
-    units = {"W_low": "", "A_high": "m/s^2", "CSI": "1/m", "WNI": "N*s"}
-    print(f"status: {res.status}" + (f" ({res.reason})" if res.reason else ""))
+    units = {"W_low": "", "A_high": "m/s^2", "CSI": "1/m", "WNI": "N*s/km"}
+    print(
+        f"status: {res.status}" + (f" ({res.reason})" if res.reason else "") + f", {args.fidelity} fidelity"
+    )
     for k, v in out["objectives"].items():
         print(f"  {k:<8} {v:12.5g} {units[k]}")
     cu = {"derailment_coefficient": "", "wheelset_lateral_force": "N", "unloading_rate": ""}

@@ -4,7 +4,9 @@ Example: ``bogiesim simulate --scenario wear --Kpx 55.6 --Kpy 9.2 --Csx 320 --Kn
 --out run.parquet``. Design options left out take the config's ``vehicle:`` values. Columns (SI): t,
 carbody floor and frame lateral accelerations, wheelset shifts, contact positions on the wheels, creepages
 and creep forces, vertical wheel loads Q, lateral wheel forces Y, wheelset lateral forces H, wear numbers
-(bogiesim.vehicle.layout.CHANNEL_NAMES).
+(bogiesim.vehicle.layout.CHANNEL_NAMES). By default the run has the scenario's search length
+(``search_length_m``); ``--fidelity reference`` runs the full converged ``length_m`` (for A_high 80 km, about
+140 000 rows).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from .evaluate_cmd import add_design_args, design_from_args, load_cli_config
 def register(sub):
     p = sub.add_parser("simulate", help="time histories of one scenario (parquet)", description=__doc__)
     p.add_argument("--scenario", required=True, help="W_low, A_high, wear or curve")
-    add_design_args(p, required=False)
+    add_design_args(p, required=False, fidelity="search")
     p.add_argument("--out", required=True, help="output .parquet file")
     p.set_defaults(func=run)
 
@@ -29,7 +31,7 @@ def run(args):
         raise ConfigError(f"--scenario {args.scenario!r} is not one of {list(SCENARIO_NAMES)}")
     cfg = load_cli_config(args.config)
     x = design_from_args(args, cfg)
-    setup = ScenarioSetup.from_config(cfg, scenarios=(args.scenario,))
+    setup = ScenarioSetup.from_config(cfg, scenarios=(args.scenario,), fidelity=args.fidelity)
     res = run_scenario(x, setup, args.scenario)
     df = res.frame()
     df.attrs = {}

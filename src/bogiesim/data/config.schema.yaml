@@ -51,7 +51,11 @@ properties:
           pair: {type: string}
           speed_kmh: {type: number, exclusiveMinimum: 0, maximum: 600}
           lead_in_m: {type: number, minimum: 0, maximum: 10000}
-          length_m: {type: number, minimum: 50, maximum: 100000}
+          # reference fidelity (converged: doubling it changes the objective < 2 %); lead-in + length
+          # <= 325 km, inside one 330 km irregularity realisation (bogiesim.scenarios.REALISATION_M)
+          length_m: {type: number, minimum: 50, maximum: 325000}
+          # search fidelity (NSGA-II): the first search_length_m of the same track; <= length_m
+          search_length_m: {type: number, minimum: 50, maximum: 325000}
           # A_high only: EN 14363 evaluation section; A_high = mean over sections of the maximum 100 m
           # sliding RMS. 0 = the paper's literal maximum over the whole run (grows with length).
           section_m: {type: number, minimum: 0, maximum: 100000}
@@ -87,6 +91,8 @@ properties:
       seed: {type: integer, minimum: 0}
       backend: {enum: [serial, processes, dask]}
       n_workers: {type: [integer, "null"], minimum: 1}
+      # scenario lengths NSGA-II evaluates: search (search_length_m, default) or reference (length_m)
+      fidelity: {enum: [reference, search]}
       chunk_size: {type: [integer, "null"], minimum: 1}
       dask:
         type: object

@@ -8,7 +8,8 @@ Definition used everywhere in bogiesim:
     simulator reports one), rows of the input arrays;
   - integrated over the run time by the trapezoidal rule.
 Unit: N·s, as Eq. 3 is written (the paper's Table 2 says J). The energy dissipated in the contacts is
-∫ T γ V dt, i.e. WNI · V in J at constant speed V (``wear_energy``).
+∫ T γ V dt, i.e. WNI · V in J at constant speed V (``wear_energy``). The objective bogiesim.scenarios
+reports is this integral per km of measured track (N·s/km), so that it does not grow with the run length.
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ Public API::
     run_key(cfg)                                          # resume key (config values + code hash)
 
 Record columns (SI): generation, eval_index, K_px, K_py, K_ncsx (N/m), C_sx, C_sy (N*s/m), W_low (-),
-A_high (m/s^2), CSI (1/m), WNI (N*s), derailment (-), H (N), unloading (-), g_* (value/limit - 1), cv,
+A_high (m/s^2), CSI (1/m), WNI (N*s/km), derailment (-), H (N), unloading (-), g_* (value/limit - 1), cv,
 feasible, status, reason, wall_time (s).
 """
 

@@ -1,7 +1,8 @@
 """Which point evaluator a config selects (``optimisation.problem``), and what its results depend on.
 
 * ``vehicle`` (default): ``bogiesim.scenarios.evaluate_design(x, setup)`` with
-  ``setup = ScenarioSetup.from_config(cfg)`` built once in this process.
+  ``setup = ScenarioSetup.from_config(cfg, fidelity=optimisation.fidelity)`` built once in this process
+  (``search`` by default: the shorter ``search_length_m`` of each scenario, about 1 s per design).
 * ``test``: :func:`bogiesim.optimise.testproblem.evaluate_design` (DTLZ2 + analytic constraints).
 
 :func:`problem_config` and :func:`problem_code_modules` list exactly the config values and bogiesim modules
@@ -40,6 +41,11 @@ def problem_config(cfg: dict) -> dict:
         for s in vehicle_sections():
             if s in cfg:
                 out[s] = cfg[s]
+        if isinstance(out.get("scenarios"), dict):
+            # only the lengths this fidelity measures: a changed reference length leaves a search run valid
+            from ..scenarios import resolve_fidelity
+
+            out["scenarios"] = resolve_fidelity(out["scenarios"], opt.get("fidelity", "search"))
     return out
 
 
@@ -63,7 +69,7 @@ def build_point_evaluator(cfg: dict, settings: OptimisationSettings):
             "config key optimisation.problem = 'vehicle' needs bogiesim.scenarios "
             f"(evaluate_design, ScenarioSetup), which cannot be imported: {exc}"
         ) from None
-    setup = ScenarioSetup.from_config(cfg)
+    setup = ScenarioSetup.from_config(cfg, fidelity=settings.fidelity)
     warm = None
     if settings.backend != "serial":
         from .. import scenarios

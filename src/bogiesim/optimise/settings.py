@@ -37,7 +37,9 @@ PROBLEMS = ("vehicle", "test")
 EXECUTION_KEYS = ("backend", "n_workers", "chunk_size", "dask")
 
 _KNOWN = {"problem", "population", "generations", "seed", "backend", "n_workers", "chunk_size", "dask",
-          "crossover", "mutation", "variables", "test_problem"}  # fmt: skip
+          "crossover", "mutation", "variables", "test_problem", "fidelity"}  # fmt: skip
+# which scenario lengths the vehicle problem evaluates (bogiesim.scenarios.FIDELITIES; kept in step there)
+FIDELITIES = ("reference", "search")
 
 
 @dataclass(frozen=True)
@@ -57,6 +59,7 @@ class OptimisationSettings:
     lower: np.ndarray = field(default_factory=lambda: np.zeros(5))  # SI
     upper: np.ndarray = field(default_factory=lambda: np.zeros(5))  # SI
     test_cost_s: float = 0.0
+    fidelity: str = "search"
 
 
 def _int(key, value, lo, hi=None):
@@ -138,6 +141,9 @@ def parse_settings(cfg: dict) -> OptimisationSettings:
     sbx_eta = _num("optimisation.crossover.eta", cx.get("eta", 15.0), 0.0, lo_open=True)
     pm_eta = _num("optimisation.mutation.eta", mu.get("eta", 20.0), 0.0, lo_open=True)
 
+    fidelity = sec.get("fidelity", "search")
+    if fidelity not in FIDELITIES:
+        raise ConfigError(f"config key optimisation.fidelity = {fidelity!r} is not one of {list(FIDELITIES)}")
     lower, upper = bounds_si(sec.get("variables") or {})
     tp = sec.get("test_problem") or {}
     if set(tp) - {"cost_ms"}:
@@ -147,6 +153,7 @@ def parse_settings(cfg: dict) -> OptimisationSettings:
         problem=problem, population=population, generations=generations, seed=seed, backend=backend,
         n_workers=n_workers, chunk_size=chunk_size, dask_address=address, dask_timeout_s=timeout,
         sbx_prob=sbx_prob, sbx_eta=sbx_eta, pm_eta=pm_eta, lower=lower, upper=upper, test_cost_s=cost,
+        fidelity=fidelity,
     )  # fmt: skip
 
 

@@ -61,7 +61,7 @@ VARIABLE_NAMES: tuple[str, ...] = tuple(v.name for v in DESIGN_VARIABLES)
 
 # Names, order and limits of the objectives and constraints are the simulator's (bogiesim.scenarios); the
 # units of the record columns are added here.
-OBJECTIVE_UNITS = {"W_low": "-", "A_high": "m/s^2", "CSI": "1/m", "WNI": "N*s"}
+OBJECTIVE_UNITS = {"W_low": "-", "A_high": "m/s^2", "CSI": "1/m", "WNI": "N*s/km"}
 CONSTRAINT_UNITS = {"derailment_coefficient": "-", "wheelset_lateral_force": "N", "unloading_rate": "-"}
 if tuple(OBJECTIVE_UNITS) != OBJECTIVE_NAMES or tuple(CONSTRAINT_UNITS) != CONSTRAINT_NAMES:
     raise ImportError("bogiesim.optimise.variables: units out of step with bogiesim.scenarios names")

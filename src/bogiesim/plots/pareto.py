@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 from ..optimise.variables import DESIGN_VARIABLES, OBJECTIVE_NAMES  # noqa: E402
 
 LABEL = {"W_low": r"$W_{low}$ [-]", "A_high": r"$A_{high}$ [m/s$^2$]", "CSI": r"CSI [m$^{-1}$]",
-         "WNI": r"WNI [N$\cdot$s]"}  # fmt: skip
+         "WNI": r"WNI [N$\cdot$s/km]"}  # fmt: skip
 CLUSTER_COLOURS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green", "D": "tab:red"}
 
 
