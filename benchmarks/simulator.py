@@ -302,6 +302,42 @@ def study(config_path, seeds=None, step=True, n_random=12):
     for n in a:
         rel = np.abs(a[n] / b[n] - 1) * 100
         print(f"   h -> h/2 {n}: " + " ".join(f"{q} {v:.2f}%" for q, v in zip(_LABELS, rel, strict=True)))
+    settings_study(cfg0, refs)
+
+
+def settings_study(cfg0, refs):
+    """Output rate doubled and the curve's evaluated length doubled (search lengths), lead-ins doubled
+    (reference lengths: at the search lengths the later window would measure a different stretch of track,
+    whose own scatter hides the start-up transient): relative change of every objective and constraint of
+    Table 3's designs."""
+    import copy
+
+    from bogiesim.scenarios import ScenarioSetup, evaluate_design
+
+    def run(cfg, fidelity="search"):
+        setup = ScenarioSetup.from_config(cfg, fidelity=fidelity)
+        return {n: np.concatenate((r.objectives, r.constraints)) for n, r in
+                ((n, evaluate_design(x, setup)) for n, x in refs.items())}  # fmt: skip
+
+    base = {"search": run(cfg0)}
+    rate = copy.deepcopy(cfg0)
+    rate["simulation"]["output_rate_hz"] = 2 * float(cfg0["simulation"]["output_rate_hz"])
+    lead = copy.deepcopy(cfg0)
+    for k in STUDY_SCENARIOS:
+        lead["scenarios"][k]["lead_in_m"] = 2 * float(cfg0["scenarios"][k]["lead_in_m"])
+    curve = copy.deepcopy(cfg0)
+    c = curve["scenarios"]["curve"]
+    c["circular_m"] = 2 * float(c["circular_m"]) - float(c["settle_m"])  # doubles the evaluated part
+    checks = (("output rate x2", rate, "search"), ("lead-ins x2", lead, "reference"),
+              ("curve evaluated length ~x2", curve, "search"))  # fmt: skip
+    for label, cfg, fidelity in checks:
+        if fidelity not in base:
+            base[fidelity] = run(cfg0, fidelity)
+        other = run(cfg, fidelity)
+        print(f"{label} ({fidelity} lengths): |relative change| %")
+        for n in base[fidelity]:
+            rel = np.abs(other[n] / base[fidelity][n] - 1) * 100
+            print(f"   {n}: " + " ".join(f"{q} {v:.2f}%" for q, v in zip(_LABELS, rel, strict=True)))
 
 
 def a_high_estimator_study(config_path, lengths=(4000.0, 8000.0, 16000.0), seeds=(2024, 7, 11, 12)):
