@@ -67,15 +67,19 @@ for method in ("RK45", "LSODA"):
 print(json.dumps(out))
 """
 
+# Peak memory of this process alone: VmHWM (the high-water mark of its own address space, new at
+# execve). ru_maxrss would not do: Linux keeps it across fork and execve, so a child reports at least the
+# parent's peak (that inflated this figure before).
 MEMORY_CODE = r"""
-import resource, sys, json
+import sys, json
 from bogiesim.config import load_config
 from bogiesim.scenarios import ScenarioSetup, evaluate_design, reference_designs
 cfg = load_config(sys.argv[1])
 setup = ScenarioSetup.from_config(cfg, fidelity=sys.argv[2])
 for x in reference_designs(cfg).values():
     evaluate_design(x, setup)
-print(json.dumps({"maxrss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+hwm = [ln for ln in open("/proc/self/status") if ln.startswith("VmHWM:")][0].split()[1]
+print(json.dumps({"maxrss_MB": int(hwm) / 1024}))
 """
 
 

@@ -135,19 +135,24 @@ vehicle:
   k_flange_MN_per_m: 100.0    # elastic flange contact: lateral stiffness (assumed, rail head + contact)
 
 # --- running scenarios (paper Table 2 and §4.3; bogiesim.scenarios) -------------------------------------
-# Lengths from a convergence study (benchmarks/simulator.py --study --seeds 2024 7 11 12: Table 3's designs,
-# four seeds, nested lengths: each scenario's track is cut from one 50 km realisation, so a longer run
-# measures further along the same track). Lead-in: design A's carbody response at 250 km/h on NW-MR builds
-# up for ~20 s (~1.4 km) after the irregularities fade in (W_low 2 -> 4 km changed 3.6 % on average with a
-# 300 m lead-in), so W_low starts after 1500 m; A_high and the wear run are stationary ~250 m after the
-# fade-in. A_high (bogiesim.indices.frame_acceleration) is the mean over 500 m sections of the maximum 100 m
-# sliding RMS: the plain maximum over the run is an extreme value that grows with the length. A_high and
-# CSI still converge only as 1/sqrt(length) (the section maxima scatter by ~3-14 %, the contact-position
-# density by ~4 % per 2 km, driven by the track realisation). Mean (max) |change| over the four seeds on
-# doubling: W_low 2 -> 4 km 0.4-1.5 % (2.9 %); WNI 4 -> 8 km <= 0.4 % (0.8 %); A_high 4 -> 8 km
-# 1.3-4.6 % (7.2 %), 8 -> 16 km 0.5-2.7 % (5.4 %); CSI 4 -> 8 km 0.7-2.9 % (5.8 %), 8 -> 16 km
-# 0.7-1.2 % (3.6 %). < 2 % for every design and seed needs ~16-32 km for A_high and CSI (2-3 s per
-# design); 4 km keeps evaluate_design under 1 s on one core (Table 3: 0.7-0.9 s; 8 km: ~1.1-1.4 s).
+# Two fidelities. length_m is the reference length: converged, so that doubling it changes no objective by
+# 2 % or more; search_length_m (<= length_m) is what NSGA-II evaluates (optimisation.fidelity), the first
+# part of the same track. Every scenario's track is cut from one seeded 330 km realisation, so lengths nest.
+# Study: python benchmarks/simulator.py --study [--seeds 7 11 12 --random-designs 0] (nested lengths, one run
+# per design at twice the reference length). On this track (seed 2024), Table 3 + 12 designs uniform in
+# Table 1's box, |change| on doubling the reference length, mean / max over the 16 designs:
+#   W_low 16 -> 32 km 0.46 / 0.99 %, A_high 160 -> 320 km 0.33 / 1.01 %, CSI 64 -> 128 km 0.46 / 0.88 %,
+#   WNI 64 -> 128 km 0.18 / 0.43 %; on three other realisations (seeds 7, 11, 12, Table 3) max 1.76 / 0.66 /
+#   0.78 / 0.37 %, and the reference values scatter across realisations by 0.5 / 0.5 / 0.5 / 0.4 % (CV).
+# The objectives converge only as 1/sqrt(length) (track-driven random response; at 4 km A_high and CSI still
+# move 2-7 % per doubling), hence the long reference runs (~12 s per design). Search lengths against the
+# reference values on the 16 designs: mean / max |deviation| W_low 2.1 / 5.6 %, A_high 3.1 / 6.5 %, CSI
+# 1.7 / 4.1 %, WNI 0.6 / 1.7 %, Spearman rank correlation 0.99 / 0.99 / 0.99 / 0.96 (~1 s per design).
+# Lead-in: design A's carbody response at 250 km/h on NW-MR builds up for ~20 s (~1.4 km) after the
+# irregularities fade in, so W_low starts after 1500 m; A_high and the wear run are stationary ~250 m after
+# the fade-in. Doubling the lead-ins changes the reference objectives < 0.7 %. A_high
+# (bogiesim.indices.frame_acceleration) is the mean over 500 m sections of the maximum 100 m sliding RMS:
+# the plain maximum over the run is an extreme value that grows with the length. WNI is per km of track.
 scenarios:
   seed: 2024                  # one irregularity realisation per scenario (seed + 101 k), shared by all designs
   irregularity: {dx_m: 0.25, wavelength_min_m: 2.0, wavelength_max_m: 200.0, ramp_m: 100.0}
@@ -164,6 +169,8 @@ scenarios:
     cant_deficiency_mm: 90.0  # -> 298 km/h
     tangent_m: 100.0
     transition_m: 300.0
+    # the constraints are extreme values (bogiesim.indices.safety): doubling the evaluated ~775 m of the
+    # circular part changes them by up to 0.8 % (Q/Y, H) and 2.5 % (unloading rate) for Table 3's designs
     circular_m: 1000.0
     settle_m: 200.0           # evaluated from here to the end of the circular curve
 
@@ -172,8 +179,10 @@ simulation:
   # h*lambda stays inside RK4's stability region (|h lambda| <= stability_h_lambda, and |R| <= 1) for every
   # decaying mode of the model linearised at its start (bogiesim.vehicle.stability): 5 ms up to K_px ~ 59
   # kN/mm, down to 3.3 ms at K_px = 120 kN/mm (the wheelset yaw mode on the primary springs, 120 Hz there).
-  # Table 3's designs: 5 -> 2.5 ms changes every objective and constraint < 0.3 % (derailment quotient of
-  # D 1.2 %, A_high of D 2 %: D's A_high moves by as much under round-off changes alone)
+  # Table 3's designs, 5 -> 2.5 ms: at the reference lengths every objective changes < 0.8 % (W_low, CSI,
+  # WNI < 0.25 %, A_high 0.2-0.7 %) and every constraint < 0.7 %; at the search lengths A_high up to 2.4 %
+  # (B; a short window of a near-chaotic response amplifies the perturbation), the others < 0.6 %.
+  # Output rate 200 -> 400 Hz: objectives < 0.3 %, constraints < 0.9 %.
   step_ms: 5.0
   stability_h_lambda: 2.7       # 5 % inside RK4's imaginary-axis limit 2 sqrt(2)
   output_rate_hz: 200.0       # 5 ms; times inside a step come from RK4's dense output

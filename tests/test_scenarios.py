@@ -95,13 +95,26 @@ def test_setup_is_picklable(setup):
     assert s2.scenarios.keys() == setup.scenarios.keys()
 
 
+@pytest.fixture(scope="module")
+def reference_setups():
+    """The config's reference-fidelity scenarios at the default 5 ms and at 2.5 ms."""
+    out = {}
+    for step in (5.0, 2.5):
+        cfg = load_config(ROOT / "config" / "config.yaml")
+        cfg["simulation"]["step_ms"] = step
+        out[step] = ScenarioSetup.from_config(cfg)
+    return out
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("design", ["B", "D"])
-def test_halving_the_step_changes_indices_little(refs, design):
+def test_halving_the_step_changes_indices_little(refs, reference_setups, design):
     """Convergence in h for stable designs at the default step (5 ms for both: B's and D's primary yaw modes
-    allow it, vehicle.stability) against 2.5 ms: W, WNI < 1 %, A_high, CSI < 3 % (issue 4)."""
-    s5 = ScenarioSetup.from_config(short_config(500.0, 5.0))
-    s25 = ScenarioSetup.from_config(short_config(500.0, 2.5))
+    allow it, vehicle.stability) against 2.5 ms, at the reference lengths the objectives are reported at:
+    W, WNI < 1 %, A_high, CSI < 3 % (issue 4; measured < 0.8 % for all four Table 3 designs). Over a
+    500 m window the same halving moves D's A_high by ~4 %: a short window of a nearly chaotic response
+    amplifies any perturbation, which is what the long reference runs average out."""
+    s5, s25 = reference_setups[5.0], reference_setups[2.5]
     a = evaluate_design(refs[design], s5)
     b = evaluate_design(refs[design], s25)
     assert a.status == b.status == "ok"
