@@ -5,8 +5,8 @@ Example: ``bogiesim simulate --scenario wear --Kpx 55.6 --Kpy 9.2 --Csx 320 --Kn
 carbody floor and frame lateral accelerations, wheelset shifts, contact positions on the wheels, creepages
 and creep forces, vertical wheel loads Q, lateral wheel forces Y, wheelset lateral forces H, wear numbers
 (bogiesim.vehicle.layout.CHANNEL_NAMES). By default the run has the scenario's search length
-(``search_length_m``); ``--fidelity reference`` runs the full converged ``length_m`` (for A_high 80 km, about
-140 000 rows).
+(``search_length_m``); ``--fidelity reference`` runs the full converged ``length_m`` (for A_high 160 km, about
+290 000 rows, 220 MB).
 """
 
 from __future__ import annotations
