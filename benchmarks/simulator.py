@@ -248,12 +248,13 @@ def print_length_study(out, spans):
             ch = np.array([abs(r[q][2 * L_r] / r[q][L_r] - 1) * 100 for r in rows.values()])
             dev = np.array([r[q][L_s] / r[q][L_r] - 1 for r in rows.values()]) * 100
             rho = spearmanr([r[q][L_s] for r in rows.values()], [r[q][L_r] for r in rows.values()])[0]
+            rank = f"Spearman {rho:.3f}" if len(rows) >= 8 else "(no rank correlation: < 8 designs)"
             worst = list(rows)[int(np.argmax(ch))]
             print(
                 f"   {q:<6} reference {L_r / 1e3:g} km -> {2 * L_r / 1e3:g} km: |change| mean "
                 f"{ch.mean():.2f} %, "
                 f"max {ch.max():.2f} % ({worst}); search {L_s / 1e3:g} km vs reference: mean |dev| "
-                f"{np.abs(dev).mean():.2f} %, max {np.abs(dev).max():.2f} %, Spearman {rho:.3f}"
+                f"{np.abs(dev).mean():.2f} %, max {np.abs(dev).max():.2f} %, {rank}"
             )
         print("   per design: search / reference / doubled reference")
         for n, r in rows.items():
