@@ -188,7 +188,13 @@ def length_study(cfg0, seeds=None, n_random=12):
     import copy
     from dataclasses import replace
 
-    from bogiesim.scenarios import ScenarioSetup, resolve_fidelity, run_scenario, scenario_indices
+    from bogiesim.scenarios import (
+        ScenarioSetup,
+        index_channels,
+        resolve_fidelity,
+        run_scenario,
+        scenario_indices,
+    )
 
     designs = study_designs(cfg0, n_random)
     seeds = seeds or [int(cfg0["scenarios"]["seed"])]
@@ -207,7 +213,7 @@ def length_study(cfg0, seeds=None, n_random=12):
         for n, x in designs.items():
             row = {}
             for name, sc in setup.scenarios.items():
-                res = run_scenario(x, setup, name)
+                res = run_scenario(x, setup, name, channels=index_channels(name))
                 if res.status != "ok":
                     print(f"   seed {seed}, design {n}, scenario {name}: {res.status} (left out)")
                     row = None

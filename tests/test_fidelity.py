@@ -121,3 +121,27 @@ def test_cli_evaluate_reports_its_fidelity(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["fidelity"] == "search" and out["status"] == "ok"
     assert set(FIDELITIES) == {"reference", "search"}
+
+
+def test_evaluate_design_records_only_what_the_indices_need():
+    """evaluate_design records the index channels only (a 160 km reference run keeps ~7 MB of time
+    histories, not 220 MB); the run does not depend on the choice, so the values equal those from a run
+    recording every channel, bit for bit."""
+    from bogiesim.scenarios import CONSTRAINT_NAMES, OBJECTIVE_NAMES, evaluate_design, index_channels
+
+    cfg = two_length_config(500.0, 500.0)
+    setup = ScenarioSetup.from_config(cfg)
+    x = reference_designs(cfg)["B"]
+    r = evaluate_design(x, setup)
+    full = {}
+    for name, sc in setup.scenarios.items():
+        res = run_scenario(x, setup, name)
+        full.update(scenario_indices(name, res, sc, setup))
+        part = run_scenario(x, setup, name, channels=index_channels(name))
+        assert part.names[0] == "t" and part.out.shape[1] == len(index_channels(name)) < res.out.shape[1]
+        for c in part.names:
+            assert np.array_equal(part.channel(c), res.channel(c)), (name, c)
+    assert r.objectives.tolist() == [full[k] for k in OBJECTIVE_NAMES]
+    assert r.constraints.tolist() == [full[k] for k in CONSTRAINT_NAMES]
+    with pytest.raises(ConfigError, match="channel 'y_ws0' was not recorded"):
+        part.channel("y_ws0")

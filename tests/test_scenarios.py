@@ -192,7 +192,14 @@ def test_reference_lengths_are_converged():
     from dataclasses import replace
 
     from bogiesim.indices.frame_acceleration import bandpass, dominant_frequency, sliding_rms
-    from bogiesim.scenarios import _cols, _window, resolve_fidelity, run_scenario, scenario_indices
+    from bogiesim.scenarios import (
+        _cols,
+        _window,
+        index_channels,
+        resolve_fidelity,
+        run_scenario,
+        scenario_indices,
+    )
 
     cfg = load_config(ROOT / "config" / "config.yaml")
     cfg["scenarios"] = resolve_fidelity(cfg["scenarios"], "reference")
@@ -205,7 +212,7 @@ def test_reference_lengths_are_converged():
     for n, x in reference_designs(cfg).items():
         for name, L in base.items():
             sc = setup.scenarios[name]
-            res = run_scenario(x, setup, name)
+            res = run_scenario(x, setup, name, channels=index_channels(name))
             assert res.status == "ok", (n, name, res.status)
             t0 = sc.t_measure[0]
             short = scenario_indices(name, res, replace(sc, t_measure=(t0, t0 + L / sc.speed)), setup)
@@ -213,7 +220,7 @@ def test_reference_lengths_are_converged():
             for q in short:
                 changes[(n, q)] = abs(full[q] / short[q] - 1)
             if name == "A_high" and n == "D":
-                a = _window(res, sc)[:, _cols("acc_frame_")[0]]
+                a = _window(res, sc)[:, _cols("acc_frame_", res.names)[0]]
                 rms = sliding_rms(bandpass(a, fs, dominant_frequency(a, fs)), fs, sc.speed)
                 plain_max = [rms[: int(m / 10) - 9].max() for m in (500.0, 2e3, 2 * L)]
                 mean_of_sections = full["A_high"]

@@ -360,10 +360,28 @@ def scenario_step(x, setup: ScenarioSetup, name: str) -> float:
     return stable_step(lam, setup.h, setup.h_lambda)[0]
 
 
-def run_scenario(x, setup: ScenarioSetup, name: str, h: float | None = None) -> SimResult:
+# The channels each scenario's indices read (prefixes of bogiesim.vehicle.layout.CHANNEL_NAMES): what
+# evaluate_design records, so that a 160 km reference run keeps ~7 MB of time histories instead of 220 MB.
+INDEX_CHANNELS = {
+    "W_low": ("acc_carbody_",),
+    "A_high": ("acc_frame_",),
+    "wear": ("s_wheel_", "Fx_", "xi_", "Fy_", "eta_"),
+    "curve": ("Y_", "Q_"),
+}
+
+
+def index_channels(name: str) -> tuple:
+    """The channel names (time first) scenario_indices needs for scenario ``name``."""
+    from .vehicle.layout import CHANNEL_NAMES
+
+    return ("t", *(c for c in CHANNEL_NAMES if c.startswith(INDEX_CHANNELS[name])))
+
+
+def run_scenario(x, setup: ScenarioSetup, name: str, h: float | None = None, channels=None) -> SimResult:
     """Time histories of one scenario for design x (SI); see bogiesim.vehicle.layout.CHANNEL_NAMES.
     ``h`` (s) fixes the step; by default it is :func:`scenario_step`. Outputs are every setup.out_dt
-    whatever the step (dense output inside a step, bogiesim.vehicle.integrate)."""
+    whatever the step (dense output inside a step, bogiesim.vehicle.integrate). ``channels``: the names to
+    record (None: all; :func:`index_channels` gives what the indices need)."""
     sc = setup.scenarios[name]
     p = setup.vehicle.with_design(x)
     if h is None:
@@ -379,6 +397,7 @@ def run_scenario(x, setup: ScenarioSetup, name: str, h: float | None = None) -> 
         x_start=sc.x_start,
         lift_time=setup.lift_time,
         creep_table=_creep_table(setup),
+        channels=channels,
     )
 
 
@@ -390,10 +409,16 @@ def _window(res: SimResult, sc: Scenario):
     return res.out[i0:i1]
 
 
-def _cols(prefix):
+def _columns(prefix, names=None):
+    """Column indices of the channels starting with ``prefix`` among ``names`` (a result's recorded
+    channels; default all of layout.CHANNEL_NAMES)."""
     from .vehicle.layout import CHANNEL_NAMES
 
-    return [i for i, n in enumerate(CHANNEL_NAMES) if n.startswith(prefix)]
+    names = CHANNEL_NAMES if names is None else names
+    return [i for i, n in enumerate(names) if n.startswith(prefix)]
+
+
+_cols = _columns  # tests and benchmarks: columns of a run that recorded every channel
 
 
 def scenario_indices(name: str, res: SimResult, sc: Scenario, setup: ScenarioSetup) -> dict:
@@ -402,26 +427,30 @@ def scenario_indices(name: str, res: SimResult, sc: Scenario, setup: ScenarioSet
 
     w = _window(res, sc)
     fs = 1.0 / setup.out_dt
+
+    def cols(prefix):  # columns of the channels this run recorded
+        return _columns(prefix, res.names)
+
     if name == "W_low":
-        pts = [w[:, c] for c in _cols("acc_carbody_")]
+        pts = [w[:, c] for c in cols("acc_carbody_")]
         return {"W_low": ix.sperling_objective(pts, fs)}
     if name == "A_high":
         return {
             "A_high": max(
                 ix.bogie_frame_acceleration(w[:, c], fs, sc.speed, section_m=sc.section_m or None)
-                for c in _cols("acc_frame_")
+                for c in cols("acc_frame_")
             )
         }
     if name == "wear":
-        s = w[:, _cols("s_wheel_")].T
+        s = w[:, cols("s_wheel_")].T
         wni = ix.wear_number_index(
-            w[:, _cols("Fx_")].T, w[:, _cols("xi_")].T, w[:, _cols("Fy_")].T, w[:, _cols("eta_")].T, fs
+            w[:, cols("Fx_")].T, w[:, cols("xi_")].T, w[:, cols("Fy_")].T, w[:, cols("eta_")].T, fs
         )
         measured = (sc.t_measure[1] - sc.t_measure[0]) * sc.speed  # m
         return {"CSI": ix.contact_spreading_index(s), "WNI": wni * WNI_PER_M / measured}
     if name == "curve":
-        Y = w[:, _cols("Y_")].T
-        Q = w[:, _cols("Q_")].T
+        Y = w[:, cols("Y_")].T
+        Q = w[:, cols("Q_")].T
         v = setup.vehicle
         static = (v.m_c / 8 + v.m_f / 4 + v.m_w / 2) * G_ACC
         left = -Y[0::2]  # track-frame lateral forces on the wheelset (y left)
@@ -445,7 +474,7 @@ def evaluate_design(x, setup: ScenarioSetup) -> DesignResult:
             if name not in setup.scenarios:
                 continue
             sc = setup.scenarios[name]
-            res = run_scenario(x, setup, name)
+            res = run_scenario(x, setup, name, channels=index_channels(name))
             length = (sc.t_measure[1] - sc.t_measure[0]) * sc.speed
             details[name] = {"status": res.status, "t_end": res.t_end, "h": res.h, "length_m": length}
             if res.status != "ok":

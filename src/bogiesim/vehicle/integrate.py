@@ -47,6 +47,7 @@ from .layout import (
     C_YREL,
     C_YWS,
     N_AUX,
+    N_CHANNELS,
     N_DAMP,
     N_DOF,
     N_STATE,
@@ -67,46 +68,49 @@ P_GRAV = IDX["g"]
 
 
 @njit(cache=True, error_model="numpy")
-def _record(OUT, row, t, x, dxdt, aux, P):
+def _record(OUT, SEL, ROW, row, t, x, dxdt, aux, P):
+    """Every channel (layout.CHANNEL_NAMES) into the scratch ROW, then the selected ones (SEL) into OUT."""
     lb = P[P_LB]
     a = P[P_A]
     g = P[P_GRAV]
     dz = P[P_HFL] - P[P_HC]
     acc = dxdt[N_DOF:]
-    OUT[row, C_T] = t
+    ROW[C_T] = t
     # carbody floor above each bogie centre: lateral specific force in the carbody frame
     for i in range(2):
         dx = lb if i == 0 else -lb
-        OUT[row, C_ACB + i] = acc[0] + acc[4] * dx - acc[2] * dz + g * x[2]
+        ROW[C_ACB + i] = acc[0] + acc[4] * dx - acc[2] * dz + g * x[2]
     # frame above its leading axle
     for f in range(2):
         o = 5 + 5 * f
-        OUT[row, C_AFR + f] = acc[o] + acc[o + 4] * a + g * x[o + 2]
+        ROW[C_AFR + f] = acc[o] + acc[o + 4] * a + g * x[o + 2]
     for w in range(4):
-        OUT[row, C_YWS + w] = x[15 + 2 * w]
-        OUT[row, C_H + w] = -(aux[2 * w, A_Y]) + aux[2 * w + 1, A_Y]
+        ROW[C_YWS + w] = x[15 + 2 * w]
+        ROW[C_H + w] = -(aux[2 * w, A_Y]) + aux[2 * w + 1, A_Y]
     for k in range(N_WHEELS):
-        OUT[row, C_SW + k] = aux[k, A_SW]
-        OUT[row, C_XI + k] = aux[k, A_XI]
-        OUT[row, C_ETA + k] = aux[k, A_ETA]
-        OUT[row, C_SPIN + k] = aux[k, A_SPIN]
-        OUT[row, C_FX + k] = aux[k, A_FX]
-        OUT[row, C_FY + k] = aux[k, A_FY]
-        OUT[row, C_Q + k] = aux[k, A_Q]
-        OUT[row, C_Y + k] = aux[k, A_Y]
-        OUT[row, C_WEAR + k] = -(aux[k, A_FX] * aux[k, A_XI] + aux[k, A_FY] * aux[k, A_ETA])
-        OUT[row, C_YREL + k] = aux[k, A_YREL]
-    OUT[row, C_CB_Y] = x[0]
-    OUT[row, C_CB_Y + 1] = x[2]
-    OUT[row, C_CB_Y + 2] = x[4]
+        ROW[C_SW + k] = aux[k, A_SW]
+        ROW[C_XI + k] = aux[k, A_XI]
+        ROW[C_ETA + k] = aux[k, A_ETA]
+        ROW[C_SPIN + k] = aux[k, A_SPIN]
+        ROW[C_FX + k] = aux[k, A_FX]
+        ROW[C_FY + k] = aux[k, A_FY]
+        ROW[C_Q + k] = aux[k, A_Q]
+        ROW[C_Y + k] = aux[k, A_Y]
+        ROW[C_WEAR + k] = -(aux[k, A_FX] * aux[k, A_XI] + aux[k, A_FY] * aux[k, A_ETA])
+        ROW[C_YREL + k] = aux[k, A_YREL]
+    ROW[C_CB_Y] = x[0]
+    ROW[C_CB_Y + 1] = x[2]
+    ROW[C_CB_Y + 2] = x[4]
+    for j in range(SEL.size):
+        OUT[row, j] = ROW[SEL[j]]
 
 
 @njit(cache=True, error_model="numpy")
 def integrate(
-    x0, P, cdata, ctab, cgrid, T, tmeta, IRR, trk, LXB, LKB, LHB, h, n_steps, out_dt, OUT, lift_time
+    x0, P, cdata, ctab, cgrid, T, tmeta, IRR, trk, LXB, LKB, LHB, h, n_steps, out_dt, OUT, SEL, lift_time
 ):
     """Integrate from state x0 (N_STATE) at t = 0 for n_steps of h (s); record every out_dt (s) into OUT
-    (rows, channels).
+    (rows, SEL.size): column j is channel SEL[j] of layout.CHANNEL_NAMES (int64 indices).
 
     Returns (status, t_end, rows_written, x_end)."""
     x = x0.copy()
@@ -127,6 +131,7 @@ def integrate(
     gdt = np.empty(N_DAMP)
     aux = np.zeros((N_WHEELS, N_AUX))
     work = np.zeros(WORK_SIZE)
+    ROW = np.zeros(N_CHANNELS)
     rows = OUT.shape[0]
     row = 0
     lifted = 0.0
@@ -188,13 +193,13 @@ def integrate(
                 xs[j] = h00 * xp[j] + h10 * h * kp[j] + h01 * x[j] + h11 * h * k1[j]
             rhs(row * out_dt, xs, xd, gd, th, P, cdata, ctab, cgrid, T, tmeta, IRR, trk, LXB, LKB, LHB,
                 k2, xdt, gdt, auxd, work)  # fmt: skip
-            _record(OUT, row, row * out_dt, xs, k2, auxd, P)
+            _record(OUT, SEL, ROW, row, row * out_dt, xs, k2, auxd, P)
             row += 1
         for k in range(N_DAMP):
             xd[k] = xd1[k]
             gd[k] = gd1[k]
         if row < rows and abs(row * out_dt - t) <= tol:
-            _record(OUT, row, t, x, k1, aux, P)
+            _record(OUT, SEL, ROW, row, t, x, k1, aux, P)
             row += 1
         if n == n_steps:
             break

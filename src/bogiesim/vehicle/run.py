@@ -28,7 +28,6 @@ from .layout import (
     K_HERTZ,
     K_NONHERTZ,
     K_TWO_POINT,
-    N_CHANNELS,
     N_COUNTERS,
     N_IRR_ROWS,
     N_SIDE_ROWS,
@@ -315,7 +314,7 @@ class SimResult:
 
     status: str
     t_end: float
-    out: np.ndarray  # (rows, N_CHANNELS)
+    out: np.ndarray  # (rows, len(names))
     x_end: np.ndarray
     creep_calls: int = 0
     creep_fallbacks: int = 0
@@ -323,6 +322,7 @@ class SimResult:
     non_hertzian: int = 0
     two_point_contacts: int = 0
     h: float = float("nan")  # the RK4 step (s)
+    names: tuple = tuple(CHANNEL_NAMES)  # the recorded channels, the columns of ``out``
 
     @property
     def counts(self) -> dict:
@@ -338,10 +338,12 @@ class SimResult:
     def frame(self):
         import pandas as pd
 
-        return pd.DataFrame(self.out, columns=CHANNEL_NAMES)
+        return pd.DataFrame(self.out, columns=list(self.names))
 
     def channel(self, name: str) -> np.ndarray:
-        return self.out[:, CHANNEL_NAMES.index(name)]
+        if name not in self.names:
+            raise ConfigError(f"channel {name!r} was not recorded (recorded: {list(self.names)})")
+        return self.out[:, self.names.index(name)]
 
 
 def simulate(
@@ -356,10 +358,12 @@ def simulate(
     x0=None,
     lift_time: float = 0.05,
     creep_table=None,
+    channels=None,
 ) -> SimResult:
     """Run one simulation at constant ``speed`` (m/s) for ``duration`` (s) with step ``h`` (s), recording
     every ``out_dt`` (s; times inside a step by dense output, .integrate). The vehicle's centre starts at
-    track distance ``x_start`` (m)."""
+    track distance ``x_start`` (m). ``channels``: the names (layout.CHANNEL_NAMES) to record, time ``t``
+    always first; None records all of them. The run itself does not depend on the choice."""
     if not (0 < h <= 0.01):
         raise ConfigError(f"simulation step h = {h} s is outside (0, 0.01]")
     if not (out_dt > 0.0 and math.isfinite(out_dt)):
@@ -383,7 +387,12 @@ def simulate(
     ctab, cgrid = creep_table.data, creep_table.grid
     x0 = np.zeros(N_STATE) if x0 is None else np.asarray(x0, float)
     rows = int(math.floor(n_steps * h / out_dt + 1e-6)) + 1
-    OUT = np.zeros((rows, N_CHANNELS))
+    names = tuple(CHANNEL_NAMES) if channels is None else ("t", *(c for c in channels if c != "t"))
+    unknown = [c for c in names if c not in CHANNEL_NAMES]
+    if unknown:
+        raise ConfigError(f"simulate: channels {unknown} are not in layout.CHANNEL_NAMES")
+    SEL = np.array([CHANNEL_NAMES.index(c) for c in names], dtype=np.int64)
+    OUT = np.zeros((rows, SEL.size))
     trk = np.zeros(N_TRK + N_COUNTERS)  # track vector, then the event counters (layout.K_*)
     trk[:N_TRK] = [track.x0, track.dx, track.rail_distance, x_start]
     status, t_end, nrow, x_end = integrate(
@@ -403,6 +412,7 @@ def simulate(
         n_steps,
         float(out_dt),
         OUT,
+        SEL,
         float(lift_time),
     )
     c = trk[N_TRK:].astype(np.int64)
@@ -417,4 +427,5 @@ def simulate(
         non_hertzian=int(c[K_NONHERTZ]),
         two_point_contacts=int(c[K_TWO_POINT]),
         h=float(h),
+        names=tuple(names),
     )
