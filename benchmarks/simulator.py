@@ -486,10 +486,7 @@ def main(argv=None):
     )
     ref_setup = ScenarioSetup.from_config(cfg, fidelity="reference")
     ref_walls = [evaluate_design(x, ref_setup).wall_time for x in refs.values() or [xD]]
-    lengths = ", ".join(
-        f"{k} {(sc.t_measure[1] - sc.t_measure[0]) * sc.speed / 1e3:g} km"
-        for k, sc in ref_setup.scenarios.items()
-    )
+    lengths = ", ".join(f"{k} {sc.measured_m / 1e3:g} km" for k, sc in ref_setup.scenarios.items())
     print(f"   reference fidelity ({lengths}): median {np.median(ref_walls):.2f} s per design")
 
     # 3. batch speed-up

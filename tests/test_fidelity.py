@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_scenarios import short_config
 
-from bogiesim.config import load_config
 from bogiesim.errors import ConfigError
 from bogiesim.scenarios import (
     FIDELITIES,
@@ -27,14 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def two_length_config(reference=1000.0, search=500.0):
-    cfg = load_config(ROOT / "config" / "config.yaml")
-    for name in ("W_low", "A_high", "wear"):
-        cfg["scenarios"][name].update(lead_in_m=250.0, length_m=reference, search_length_m=search)
-    return cfg
-
-
-def measured(sc):
-    return (sc.t_measure[1] - sc.t_measure[0]) * sc.speed
+    return short_config(reference, search=search)
 
 
 def test_each_fidelity_measures_its_length_on_one_track():
@@ -44,7 +37,7 @@ def test_each_fidelity_measures_its_length_on_one_track():
     assert ref.fidelity == "reference" and sea.fidelity == "search"
     for name in ("A_high", "wear"):
         r, s = ref.scenarios[name], sea.scenarios[name]
-        assert measured(r) == pytest.approx(1000.0) and measured(s) == pytest.approx(500.0)
+        assert r.measured_m == pytest.approx(1000.0) and s.measured_m == pytest.approx(500.0)
         assert s.t_measure[0] == r.t_measure[0]  # same lead-in
         n = s.track.IRR.shape[1] - 42  # past the run's end the cut track fades to zero over 10 m
         assert np.array_equal(s.track.IRR[:, :n], r.track.IRR[:, :n])

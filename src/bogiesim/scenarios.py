@@ -159,6 +159,11 @@ class Scenario:
     x_start: float = 0.0
     section_m: float = 0.0  # A_high: EN 14363 section length (0 = maximum over the whole window)
 
+    @property
+    def measured_m(self) -> float:
+        """Length of track (m) the evaluated window covers."""
+        return (self.t_measure[1] - self.t_measure[0]) * self.speed
+
 
 @dataclass(frozen=True)
 class ScenarioSetup:
@@ -409,16 +414,13 @@ def _window(res: SimResult, sc: Scenario):
     return res.out[i0:i1]
 
 
-def _columns(prefix, names=None):
+def _cols(prefix, names=None):
     """Column indices of the channels starting with ``prefix`` among ``names`` (a result's recorded
-    channels; default all of layout.CHANNEL_NAMES)."""
+    channels, SimResult.names; default all of layout.CHANNEL_NAMES)."""
     from .vehicle.layout import CHANNEL_NAMES
 
     names = CHANNEL_NAMES if names is None else names
     return [i for i, n in enumerate(names) if n.startswith(prefix)]
-
-
-_cols = _columns  # tests and benchmarks: columns of a run that recorded every channel
 
 
 def scenario_indices(name: str, res: SimResult, sc: Scenario, setup: ScenarioSetup) -> dict:
@@ -429,7 +431,7 @@ def scenario_indices(name: str, res: SimResult, sc: Scenario, setup: ScenarioSet
     fs = 1.0 / setup.out_dt
 
     def cols(prefix):  # columns of the channels this run recorded
-        return _columns(prefix, res.names)
+        return _cols(prefix, res.names)
 
     if name == "W_low":
         pts = [w[:, c] for c in cols("acc_carbody_")]
@@ -446,8 +448,7 @@ def scenario_indices(name: str, res: SimResult, sc: Scenario, setup: ScenarioSet
         wni = ix.wear_number_index(
             w[:, cols("Fx_")].T, w[:, cols("xi_")].T, w[:, cols("Fy_")].T, w[:, cols("eta_")].T, fs
         )
-        measured = (sc.t_measure[1] - sc.t_measure[0]) * sc.speed  # m
-        return {"CSI": ix.contact_spreading_index(s), "WNI": wni * WNI_PER_M / measured}
+        return {"CSI": ix.contact_spreading_index(s), "WNI": wni * WNI_PER_M / sc.measured_m}
     if name == "curve":
         Y = w[:, cols("Y_")].T
         Q = w[:, cols("Q_")].T
@@ -475,8 +476,7 @@ def evaluate_design(x, setup: ScenarioSetup) -> DesignResult:
                 continue
             sc = setup.scenarios[name]
             res = run_scenario(x, setup, name, channels=index_channels(name))
-            length = (sc.t_measure[1] - sc.t_measure[0]) * sc.speed
-            details[name] = {"status": res.status, "t_end": res.t_end, "h": res.h, "length_m": length}
+            details[name] = {"status": res.status, "t_end": res.t_end, "h": res.h, "length_m": sc.measured_m}
             if res.status != "ok":
                 reason = f"scenario {name} ({sc.pair}, {sc.speed / KMH:.0f} km/h): {res.status} at t = "
                 reason += f"{res.t_end:.3f} s of {sc.duration:.3f} s"
@@ -563,7 +563,7 @@ def results_frame(names, results, fidelity: str = "reference"):
         row.update(dict(zip(OBJECTIVE_NAMES, r.objectives, strict=True)))
         row.update(dict(zip(CONSTRAINT_NAMES, r.constraints, strict=True)))
         row.update(status=r.status, reason=r.reason, feasible=r.feasible, wall_time_s=r.wall_time)
-        row.update(fidelity=fidelity)
+        row["fidelity"] = fidelity
         rows.append(row)
     return pd.DataFrame(rows)
 

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ConfigError
+from ..scenarios import FIDELITIES  # which scenario lengths the vehicle problem evaluates
 from .variables import DESIGN_VARIABLES, OBJECTIVE_NAMES
 
 BACKENDS = ("serial", "processes", "dask")
@@ -38,8 +39,6 @@ EXECUTION_KEYS = ("backend", "n_workers", "chunk_size", "dask")
 
 _KNOWN = {"problem", "population", "generations", "seed", "backend", "n_workers", "chunk_size", "dask",
           "crossover", "mutation", "variables", "test_problem", "fidelity"}  # fmt: skip
-# which scenario lengths the vehicle problem evaluates (bogiesim.scenarios.FIDELITIES; kept in step there)
-FIDELITIES = ("reference", "search")
 
 
 @dataclass(frozen=True)
