@@ -8,7 +8,7 @@ Runs the baseline design (the config's vehicle design, Table 3's design D) on th
 sample stride.
 
     python benchmarks/wear_rate.py [--length 500] [--law archard_kth|usfd] [--pair WW-SR] [--config FILE]
-                                   [--study]
+                                   [--contact rigid|elastic] [--study]
 """
 
 from __future__ import annotations
@@ -94,12 +94,18 @@ def main(argv=None):
     ap.add_argument(
         "--pair", default=None, help="wheel-rail pair instead of the wear scenario's (e.g. WW-SR)"
     )
+    ap.add_argument(
+        "--contact", choices=("rigid", "elastic"), default=None,
+        help="contact table model (default: the campaign's, wear.contact_model)",
+    )  # fmt: skip
     ap.add_argument("--study", action="store_true", help="grid and stride convergence of the post-processing")
     a = ap.parse_args(argv)
 
     cfg = load_config(a.config)
     if a.pair:
         cfg["scenarios"]["wear"]["pair"] = a.pair
+    contact = a.contact or cfg.get("wear", {}).get("contact_model", "elastic")
+    cfg["contact_table"]["model"] = contact
     t0 = time.perf_counter()
     setup = setup_for(cfg, a.length)
     t_setup = time.perf_counter() - t0
@@ -125,7 +131,8 @@ def main(argv=None):
         f"at {res.v_end * 3.6:.0f} km/h"
     )
     print(
-        f"pair {cfg['scenarios']['wear']['pair']}, law {a.law}, grid {model.n_strips} x {model.n_x}, "
+        f"pair {cfg['scenarios']['wear']['pair']}, {contact} contact, law {a.law}, "
+        f"grid {model.n_strips} x {model.n_x}, "
         f"k_scale {model.k_scale}"
     )
     print("wheel   max depth rate (mm per 1e4 km)   at s (mm)   wear number mean (N)")

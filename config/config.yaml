@@ -69,6 +69,11 @@ track:
 contact_table:
   y_max_mm: 15.0
   dy_mm: 0.05
+  # rigid (default): the rigid contact search, EN 15302's geometry, what the optimisation and the stability
+  # study run on; elastic: each contact smoothed over its Kik-Piotrowski virtual-penetration region at the
+  # static wheel load (docs/physics.md §2.5), which removes the centre jump of S1002CN on CHN60
+  model: rigid
+  epsilon: 0.55               # virtual penetration / penetration (Piotrowski & Kik 2008)
 
 pairs:
   # wheel-rail combinations: name -> wheel profile, rail profile, optional track overrides
@@ -263,6 +268,16 @@ reference_designs:
 # scales it to step_km, smooths it, updates the wheel profile and rebuilds the contact table, up to
 # until_km. One job per Table 3 design; resumable per step under <results>/.state/wear/.
 wear:
+  # the campaign's contact tables: elastic, because the wear of a nearly-conformal tread contact depends on
+  # the patch that carries the load, not on the rigid contact's jumps (docs/physics.md §7.6)
+  contact_model: elastic
+  model:
+    law: archard_kth              # Archard with the KTH (Jendel) map; usfd: the USFD T-gamma function
+    # calibration (docs/physics.md §7.6): the published map gives the new S1002CN wheel of the baseline
+    # design (Table 3's D) 3.56 mm per 10^4 km over this route (elastic contact, first step); 0.0126 brings
+    # it to 0.045 mm, the middle of the 0.03-0.06 mm per 10^4 km measured on Chinese EMUs on predominantly
+    # tangent lines. One factor for every design: it scales the wear, not the ranking of the designs.
+    k_scale: 0.0126
   route:
     # Table 4 of the paper (a Chinese high-speed line), shares of the mileage in % (sum 100); each curve is
     # simulated once per step as a left curve: right curves by mirror symmetry, both running directions by

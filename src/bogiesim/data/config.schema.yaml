@@ -245,6 +245,10 @@ properties:
     properties:
       y_max_mm: {type: number, minimum: 5, maximum: 30}
       dy_mm: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      # rigid: the rigid contact search (EN 15302's geometry); elastic: smoothed over the Kik-Piotrowski
+      # virtual-penetration region at the static wheel load (bogiesim.contact.elastic)
+      model: {enum: [rigid, elastic], default: rigid}
+      epsilon: {type: number, minimum: 0.3, maximum: 1.0, default: 0.55}
   pairs:
     type: object
     minProperties: 1
@@ -349,6 +353,9 @@ properties:
     additionalProperties: false
     properties:
       model: {$ref: "#/definitions/wear_model"}
+      # the contact tables of the campaign's runs (as contact_table.model; docs/physics.md §7.6 for why
+      # the campaign defaults to the elastic one)
+      contact_model: {enum: [rigid, elastic], default: elastic}
       # --- route and campaign (bogiesim.wear.route, bogiesim.wear.campaign) ---
       route:
         # Table 4: seven segment types with their share of the mileage (sum 100 %); every curve is

@@ -42,18 +42,21 @@ TAIL_M = 10.0  # m of fade to zero appended past the end of each cut track
 
 @dataclass(frozen=True)
 class PairProfiles:
-    """What a contact table is built from: wheel and rail ``Profile``, ``TrackGeometry``, grid (m)."""
+    """What a contact table is built from: wheel and rail ``Profile``, ``TrackGeometry``, grid (m), and the
+    contact model: ``elastic`` None for the rigid table, or a bogiesim.contact.elastic.ElasticContact."""
 
     wheel: object
     rail: object
     track: object
     y_max: float
     dy: float
+    elastic: object = None
 
     def table(self):
         from ..contact.geometry import build_contact_table
 
-        return build_contact_table(self.wheel, self.rail, self.track, y_max=self.y_max, dy=self.dy)
+        rigid = build_contact_table(self.wheel, self.rail, self.track, y_max=self.y_max, dy=self.dy)
+        return rigid if self.elastic is None else self.elastic.table(self.wheel, self.rail, self.track, rigid)
 
 
 @dataclass(frozen=True)
@@ -106,7 +109,10 @@ class ScenarioSetup:
 
 
 def pair_from_config(cfg: dict, pair: str) -> PairProfiles:
-    """The profiles, track geometry and table grid of ``pairs.<pair>`` in a config."""
+    """The profiles, track geometry, table grid and contact model (``contact_table.model``: rigid, or
+    elastic at the vehicle's static wheel load) of ``pairs.<pair>`` in a config."""
+    from ..config import schema_defaults
+    from ..contact.elastic import ElasticContact
     from ..contact.geometry import TrackGeometry
     from ..profiles import build_profile
 
@@ -117,12 +123,20 @@ def pair_from_config(cfg: dict, pair: str) -> PairProfiles:
     wname, rname = (spec["wheel"], spec["rail"]) if isinstance(spec, dict) else spec
     profiles = cfg["profiles"]
     track_cfg = {**cfg["track"], **(spec.get("track", {}) if isinstance(spec, dict) else {})}
+    ct = {**schema_defaults("contact_table"), **cfg["contact_table"]}
+    if ct["model"] not in ("rigid", "elastic"):
+        raise ConfigError(f"contact_table.model = {ct['model']!r} is not allowed: rigid or elastic")
+    elastic = None
+    if ct["model"] == "elastic":
+        vehicle = VehicleParams.from_config(cfg.get("vehicle"))
+        elastic = ElasticContact(vehicle.static_wheel_load, vehicle.E, vehicle.nu, float(ct["epsilon"]))
     return PairProfiles(
         build_profile(wname, profiles[wname]),
         build_profile(rname, profiles[rname]),
         TrackGeometry.from_config(track_cfg),
-        y_max=cfg["contact_table"]["y_max_mm"] * MM,
-        dy=cfg["contact_table"]["dy_mm"] * MM,
+        y_max=ct["y_max_mm"] * MM,
+        dy=ct["dy_mm"] * MM,
+        elastic=elastic,
     )
 
 

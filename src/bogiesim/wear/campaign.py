@@ -140,6 +140,7 @@ def wear_section(cfg: dict) -> dict:
         "model": dict(w.get("model") or {}),
         "route": route_config(w.get("route")),
         "campaign": campaign_section(w.get("campaign")),
+        "contact_model": w.get("contact_model", schema_defaults("wear", "contact_model")),
     }
     return _sorted(out)
 
@@ -168,13 +169,17 @@ def campaign_config(cfg: dict, until_km: bool = True) -> dict:
         raise ConfigError(f"wear.route.pair = {pair!r} is not in pairs: ({sorted(pairs)})")
     spec = pairs[pair]
     sc = scenarios_config(cfg.get("scenarios"))
+    ct = cfg.get("contact_table") or {}
     out = {
         "wear": w,
         "vehicle": cfg.get("vehicle") or {},
         "simulation": cfg.get("simulation") or {},
         "scenarios": {"seed": sc["seed"], "irregularity": sc["irregularity"]},
         "track": cfg.get("track") or {},
-        "contact_table": {"y_max_mm": (cfg.get("contact_table") or {}).get("y_max_mm")},
+        "contact_table": {
+            "y_max_mm": ct.get("y_max_mm"),
+            "epsilon": ct.get("epsilon", schema_defaults("contact_table", "epsilon")),
+        },
         "pairs": {pair: spec},
         "profiles": {n: cfg["profiles"][n] for n in (spec["wheel"], spec["rail"])},
     }
@@ -216,7 +221,12 @@ class CampaignSetup:
         route = route_from_config(w["route"])
         settings = CampaignSettings.from_config(w["campaign"])
         model = WearModel.from_config(w["model"])
-        ct = {"y_max_mm": conf["contact_table"]["y_max_mm"], "dy_mm": settings.table_dy / MM}
+        ct = {
+            "y_max_mm": conf["contact_table"]["y_max_mm"],
+            "dy_mm": settings.table_dy / MM,
+            "model": w["contact_model"],
+            "epsilon": conf["contact_table"]["epsilon"],
+        }
         pair = pair_from_config({**cfg, "contact_table": ct}, route.pair)
         vehicle = VehicleParams.from_config(cfg.get("vehicle"))
         sim = replace(simulation_spec(cfg.get("simulation")), out_dt=settings.out_dt)
