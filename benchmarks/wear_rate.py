@@ -147,6 +147,9 @@ def main(argv=None):
     lo, hi = MEASURED_MM_PER_1E4KM
     print(f"tread maximum over the wheels: {dmax.max():.4f}, mean {dmax.mean():.4f} mm per 1e4 km "
           f"(measured on Chinese EMUs: {lo}-{hi})")  # fmt: skip
+    k_cfg = WearModel.from_config((cfg.get("wear") or {}).get("model")).k_scale
+    print(f"with the config's calibration k_scale = {k_cfg:g} (wear.model; the published law above): mean "
+          f"{dmax.mean() * k_cfg:.4f} mm per 1e4 km on this tangent")  # fmt: skip
     print(f"timing: setup {t_setup:.2f} s, simulation {t_sim:.2f} s, wear_from_run {t_wear:.2f} s "
           f"({t_wear / max(rate.n_samples * 8, 1) * 1e6:.1f} us per wheel-sample; ratio wear/sim "
           f"{t_wear / t_sim:.2f})")  # fmt: skip

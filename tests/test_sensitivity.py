@@ -52,6 +52,7 @@ def test_each_variant_changes_exactly_its_value(cfg):
         "track_german_low": {("scenarios", "irregularity", "spectrum"): "german_low"},
         "track_x1.5": {("scenarios", "irregularity", "scale"): 1.5},
         "inertias": {("vehicle", "Iz_f_kgm2"): 1847.0 + 1249.0, ("vehicle", "Iy_w_kgm2"): S.SOURCED_IY_W},
+        "contact_elastic": {("contact_table", "model"): "elastic"},
     }
     for name, v in vs.items():
         assert _changed(cfg, S.variant_config(cfg, v)) == expect[name], name

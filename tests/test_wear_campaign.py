@@ -121,6 +121,26 @@ def test_campaign_mileage_must_be_whole_steps():
     assert CampaignSettings.from_config({"until_km": 30000.0}).n_steps == 3
 
 
+def test_substep_length_keeps_each_update_below_the_limit_and_ends_the_step():
+    from bogiesim.wear.campaign import CampaignSettings, substep_length
+
+    st = CampaignSettings.from_config({"max_update_depth_mm": 0.05, "max_substeps": 4})
+    step = st.step  # 10^4 km
+    assert substep_length(1e-12, step, 0, st) == step  # 0.01 mm over the step: one update
+    rate = 0.2e-3 / step  # 0.2 mm over the step: four updates of 0.05 mm
+    lengths, left = [], step
+    while left > 1e-9 * step:
+        lengths.append(substep_length(rate, left, len(lengths), st))
+        left -= lengths[-1]
+    assert lengths == pytest.approx([step / 4] * 4)
+    rate = 2e-3 / step  # 2 mm: the four allowed sub-steps share the step evenly, the last takes the rest
+    lengths, left = [], step
+    while left > 1e-9 * step:
+        lengths.append(substep_length(rate, left, len(lengths), st))
+        left -= lengths[-1]
+    assert len(lengths) == 4 and sum(lengths) == pytest.approx(step)
+
+
 # ---- the campaign on a tiny config ------------------------------------------------------------------------
 
 
@@ -212,6 +232,26 @@ def test_a_too_deep_step_stops_naming_the_step_and_keeps_the_last_good_state(tmp
         run_campaign(setup, x, checkpoint=ck)
     assert e.value.step == 1 and e.value.last_good.step == 0
     assert [r.step for r in stored_steps(ck)] == [0]  # the new wheel kept, nothing half-written
+
+
+@pytest.mark.slow
+def test_adaptive_update_runs_a_deep_step_as_sub_steps():
+    """A step whose rate would wear more than max_update_depth runs as sub-steps on the profile each one
+    wore; the record covers the whole step: its worn depth is the sum of the sub-steps' (to the normal
+    projection of the update) and the mileage is the step's."""
+    from bogiesim.wear.campaign import CampaignSetup, initial_record, campaign_step
+
+    setup = CampaignSetup.from_config(tiny_config(max_update_depth_mm=1e-4, max_substeps=3, until_km=200.0))
+    x = np.array(list(setup.vehicle.design().values()))
+    rec, _ = campaign_step(setup, x, initial_record(setup, x))
+    assert rec.substeps == 3 and rec.distance == pytest.approx(200e3)
+    tread = np.abs(setup.grid) <= 0.035
+    assert rec.depth[tread] == pytest.approx(rec.step_depth[tread], abs=0.02 * rec.max_depth)
+    one = CampaignSetup.from_config(tiny_config(until_km=200.0, max_update_depth_mm=5.0))
+    rec1, _ = campaign_step(one, x, initial_record(one, x))
+    assert rec1.substeps == 1
+    # the sub-stepped step wears the same order of depth as the single update (the profile changes little)
+    assert rec.max_depth == pytest.approx(rec1.max_depth, rel=0.3)
 
 
 def test_worn_profile_files_read_back_through_the_project_reader(tmp_path):

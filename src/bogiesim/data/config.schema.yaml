@@ -408,6 +408,11 @@ properties:
           smoothing_mm: {type: number, minimum: 0, maximum: 20, default: 2.0}
           # a step that would remove more than this anywhere stops the campaign
           max_step_depth_mm: {type: number, exclusiveMinimum: 0, maximum: 5, default: 0.5}
+          # adaptive update: a step whose wear rate would remove more than this (smoothed maximum) is run
+          # as sub-steps, each simulated on the profile the previous one wore, of at most this depth
+          # (at most max_substeps of them, the last ones as long as needed); docs/physics.md §7.7
+          max_update_depth_mm: {type: number, exclusiveMinimum: 0, maximum: 5, default: 0.05}
+          max_substeps: {type: integer, minimum: 1, maximum: 64, default: 16}
           # lateral grid of the depth across the wheel profile, mm
           grid_mm: {type: number, minimum: 0.05, maximum: 2, default: 0.25}
           # lateral step of the contact table rebuilt from the worn wheel after each step, mm

@@ -25,7 +25,10 @@ default model and under one change at a time (:data:`VARIANT_NAMES`, built by :f
   wheelset pitch (spin) inertia of the CRH6 EMU, 0.15 t m^2 for a 1935 kg wheelset with 860 mm wheels
   ("Basic parameters of CRH6 intercity EMU train", Table 1 of "Performance analysis of prefabricated
   steel-spring floating-slab track ...", Advances in Civil Engineering 2020, article 4515319); the config's
-  76 kg m^2 is about what two bare 860 mm wheels alone give, low for a disc-braked wheelset.
+  76 kg m^2 is about what two bare 860 mm wheels alone give, low for a disc-braked wheelset;
+* ``contact_elastic``: every pair's contact table smoothed over its Kik-Piotrowski virtual-penetration
+  region at the static wheel load (``contact_table.model: elastic``, bogiesim.contact.elastic), which
+  removes the centre jump of S1002CN on CHN60 that the rigid tables have.
 
 Each variant changes only those values (tests/test_sensitivity.py checks it); the scenarios are the three
 tangent-track runs that give the objectives (the curve only gives constraints), at the reference fidelity.
@@ -58,6 +61,7 @@ VARIANT_NAMES = (
     "track_german_low",
     "track_x1.5",
     "inertias",
+    "contact_elastic",
 )
 # the objectives each study scenario gives (bogiesim.scenarios.evaluate.SCENARIO_INDICES)
 SCENARIO_OBJECTIVES = {"W_low": ("W_low",), "A_high": ("A_high",), "wear": ("CSI", "WNI")}
@@ -121,6 +125,11 @@ def variants(cfg: dict) -> dict:
             "inertias",
             f"Iz_f = Ix_f + Iy_f = {iz_f:g}, Iy_w = {SOURCED_IY_W:g} kg m^2",
             {"vehicle": {"Iz_f_kgm2": iz_f, "Iy_w_kgm2": SOURCED_IY_W}},
+        ),
+        Variant(
+            "contact_elastic",
+            "elastic contact tables (Kik-Piotrowski region at the static load, docs/physics.md §2.1a)",
+            {"contact_table": {"model": "elastic"}},
         ),
     ]
     assert tuple(v.name for v in out) == VARIANT_NAMES

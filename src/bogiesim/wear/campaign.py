@@ -79,7 +79,8 @@ class CampaignStopped(BogiesimError, RuntimeError):
 class CampaignSettings:
     """The ``wear.campaign`` section in SI: ``step`` and ``until`` (m of running), ``smoothing`` window,
     ``max_step_depth``, lateral ``grid_step``, contact-table ``table_dy``, output interval ``out_dt`` (s) of
-    the wear runs, ``conicity_amplitude`` (m), ``width_fraction``, ``distribution_samples``."""
+    the wear runs, ``conicity_amplitude`` (m), ``width_fraction``, ``distribution_samples``; the adaptive
+    update's ``max_update_depth`` (m) and ``max_substeps``."""
 
     step: float
     until: float
@@ -91,6 +92,8 @@ class CampaignSettings:
     conicity_amplitude: float
     width_fraction: float
     distribution_samples: int
+    max_update_depth: float = 0.05e-3
+    max_substeps: int = 16
 
     @property
     def n_steps(self) -> int:
@@ -111,6 +114,8 @@ class CampaignSettings:
             conicity_amplitude=float(c["conicity_amplitude_mm"]) * MM,
             width_fraction=float(c["width_fraction"]),
             distribution_samples=int(c["distribution_samples"]),
+            max_update_depth=float(c["max_update_depth_mm"]) * MM,
+            max_substeps=int(c["max_substeps"]),
         )
 
 
@@ -253,7 +258,8 @@ class StepRecord:
     and mode ``critical_label``; per segment the status, speed and maximum combined depth per metre
     (``segments``); the Figure 11 samples of the tangent run at the start of the step
     (``contact_position`` m, ``wear_number`` N, from the profile of ``distance - step``); ``timing``: CPU
-    seconds of this process per part of the step."""
+    seconds of this process per part of the step; ``substeps`` the updates the step took (adaptive update,
+    :func:`campaign_step`)."""
 
     step: int
     distance: float
@@ -273,6 +279,7 @@ class StepRecord:
     contact_position: np.ndarray = field(default_factory=lambda: np.zeros(0))
     wear_number: np.ndarray = field(default_factory=lambda: np.zeros(0))
     timing: dict = field(default_factory=dict)
+    substeps: int = 1
 
     def profile(self, like):
         """The worn wheel as a bogiesim.profiles.Profile (kind, smoothing and name of ``like``)."""
@@ -357,24 +364,14 @@ def initial_record(setup: CampaignSetup, x, table=None) -> StepRecord:
     )
 
 
-def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tuple[StepRecord, object]:
-    """Step ``prev.step + 1`` from the worn profile of ``prev`` for design ``x`` (SI vector, DESIGN order):
-    (its StepRecord, the worn wheel's contact table). ``table``: the contact table of ``prev``'s profile
-    when already built. Raises :class:`CampaignStopped` on a bad step."""
-    from ..errors import ProfileError
+def _route_rate(setup: CampaignSetup, x, table, wheel, where: str, k: int, prev: StepRecord, timing: dict):
+    """Every route segment simulated on ``table`` (the contact table of ``wheel``): the mileage-weighted
+    depth per metre run on the grid, combined over the update wheels and per wheel class, the per-segment
+    summaries and the tangent run's Figure 11 samples."""
     from ..scenarios import run_scenario
-    from . import apply_wear, smooth_depth, wear_from_run
+    from . import wear_from_run
 
-    k = prev.step + 1
-    dist = prev.distance + setup.settings.step
     st = setup.settings
-    timing = dict.fromkeys(TIMING_KEYS, 0.0)
-    where = f"wear campaign step {k} ({prev.distance / KM:g} -> {dist / KM:g} km)"
-    wheel = prev.profile(setup.pair.wheel)
-    t = _clock()
-    if table is None:
-        table = replace(setup.pair, wheel=wheel).table()
-    timing["table_s"] += _clock() - t
     sset = _with_table(setup, table)
     v = setup.vehicle
     per_m = np.zeros_like(setup.grid)
@@ -421,35 +418,89 @@ def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tupl
             pos, wn = rate.contact_position.ravel(), rate.wear_number.ravel()
             ok = np.isfinite(pos)
             cpos, wnum = _thin(pos[ok], st.distribution_samples), _thin(wn[ok], st.distribution_samples)
+    return per_m, per_class, segments, cpos, wnum
+
+
+def substep_length(rate_max: float, left: float, n_done: int, settings: CampaignSettings) -> float:
+    """Length (m) of the next update inside a step: all that is ``left`` of the step when the smoothed
+    maximum rate ``rate_max`` (m per m) wears at most ``max_update_depth`` over it, else the length that
+    wears exactly that much, but never shorter than an even share of ``left`` over the sub-steps still
+    allowed (``max_substeps`` per step, ``n_done`` of them done), so that the step always ends."""
+    allowed = settings.max_substeps - n_done
+    if allowed <= 1 or not rate_max * left > settings.max_update_depth:
+        return left
+    return max(settings.max_update_depth / rate_max, left / allowed)
+
+
+def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tuple[StepRecord, object]:
+    """Step ``prev.step + 1`` from the worn profile of ``prev`` for design ``x`` (SI vector, DESIGN order):
+    (its StepRecord, the worn wheel's contact table). ``table``: the contact table of ``prev``'s profile
+    when already built. Raises :class:`CampaignStopped` on a bad step.
+
+    Adaptive update (docs/physics.md §7.7): where the route's wear rate on the current profile would remove
+    more than ``max_update_depth`` over the rest of the step, the step runs as sub-steps (each simulated on
+    the profile the previous one wore, :func:`substep_length`); the record holds the whole step."""
+    from ..errors import ProfileError
+    from . import apply_wear, smooth_depth
+
+    k = prev.step + 1
+    st = setup.settings
+    dist = prev.distance + st.step
+    timing = dict.fromkeys(TIMING_KEYS, 0.0)
+    where = f"wear campaign step {k} ({prev.distance / KM:g} -> {dist / KM:g} km)"
+    wheel = prev.profile(setup.pair.wheel)
     t = _clock()
-    raw = per_m * st.step
-    smoothed = smooth_depth(setup.grid, raw, st.smoothing)
-    try:
-        worn = apply_wear(wheel, setup.grid, smoothed, st.max_step_depth)
-    except ProfileError as e:
-        raise CampaignStopped(
-            f"{where}: {e}; the last good profile is that of step {prev.step} ({prev.distance / KM:g} km)",
-            k,
-            prev,
-        ) from None
-    depth = setup.pair.wheel(setup.grid) - worn(setup.grid)
-    dmax, width = wear_measures(setup.grid, depth, st.width_fraction)
-    timing["update_s"] += _clock() - t
-    t = _clock()
-    new_table = replace(setup.pair, wheel=worn).table()
+    if table is None:
+        table = replace(setup.pair, wheel=wheel).table()
     timing["table_s"] += _clock() - t
+    raw_total = np.zeros_like(setup.grid)
+    smoothed_total = np.zeros_like(setup.grid)
+    class_total = {c: np.zeros_like(setup.grid) for c in WHEEL_CLASSES}
+    done, n_sub, cpos, wnum, segments = 0.0, 0, None, None, {}
+    while done < st.step * (1.0 - 1e-12):
+        per_m, per_class, segments, cp, wn = _route_rate(setup, x, table, wheel, where, k, prev, timing)
+        if cpos is None:  # Figure 11: the samples at the start of the step
+            cpos, wnum = cp, wn
+        t = _clock()
+        rate_max = float(np.max(smooth_depth(setup.grid, per_m, st.smoothing)))
+        length = substep_length(rate_max, st.step - done, n_sub, st)
+        n_sub += 1
+        raw = per_m * length
+        smoothed = smooth_depth(setup.grid, raw, st.smoothing)
+        try:
+            worn = apply_wear(wheel, setup.grid, smoothed, st.max_step_depth)
+        except ProfileError as e:
+            sub = f" (sub-step {n_sub}, {length / KM:g} km from {(prev.distance + done) / KM:g} km)"
+            raise CampaignStopped(
+                f"{where}{sub if n_sub > 1 or length < st.step else ''}: {e}; the last good profile is that "
+                f"of step {prev.step} ({prev.distance / KM:g} km)",
+                k,
+                prev,
+            ) from None
+        raw_total += raw
+        smoothed_total += smoothed
+        for c in WHEEL_CLASSES:
+            class_total[c] += per_class[c] * length
+        done += length
+        wheel = worn
+        timing["update_s"] += _clock() - t
+        t = _clock()
+        table = replace(setup.pair, wheel=worn).table()
+        timing["table_s"] += _clock() - t
+    depth = setup.pair.wheel(setup.grid) - wheel(setup.grid)
+    dmax, width = wear_measures(setup.grid, depth, st.width_fraction)
     t = _clock()
-    lam, cs = _stability(setup, x, new_table)
+    lam, cs = _stability(setup, x, table)
     timing["stability_s"] += _clock() - t
     rec = StepRecord(
         k,
         dist,
-        worn.s.copy(),
-        worn.z.copy(),
+        wheel.s.copy(),
+        wheel.z.copy(),
         depth,
-        smoothed,
-        raw,
-        {c: d * st.step for c, d in per_class.items()},
+        smoothed_total,
+        raw_total,
+        class_total,
         dmax,
         width,
         float(lam),
@@ -460,8 +511,9 @@ def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tupl
         cpos,
         wnum,
         timing,
+        n_sub,
     )
-    return rec, new_table
+    return rec, table
 
 
 def checkpoint_for(root, setup: CampaignSetup, x, design: str = ""):
@@ -566,7 +618,7 @@ def run_campaign(
 # --- tables of a finished campaign (artefacts; SI columns) ---------------------------------------------
 def summary_frame(records, design: str = ""):
     """One row per record: design, step, distance_m, max_depth_m, width_m, conicity, critical speed (m/s),
-    status and mode, and the step's time breakdown (s)."""
+    status and mode, the updates the step took (``substeps``) and its time breakdown (s)."""
     import pandas as pd
 
     rows = []
@@ -582,6 +634,7 @@ def summary_frame(records, design: str = ""):
             "critical_status": r.critical_status,
             "critical_label": r.critical_label,
             "max_step_depth_m": float(np.max(r.step_depth)),
+            "substeps": int(getattr(r, "substeps", 1)),
         }
         row.update({k: float(r.timing.get(k, 0.0)) for k in TIMING_KEYS})
         rows.append(row)
