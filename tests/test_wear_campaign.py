@@ -239,7 +239,7 @@ def test_adaptive_update_runs_a_deep_step_as_sub_steps():
     """A step whose rate would wear more than max_update_depth runs as sub-steps on the profile each one
     wore; the record covers the whole step: its worn depth is the sum of the sub-steps' (to the normal
     projection of the update) and the mileage is the step's."""
-    from bogiesim.wear.campaign import CampaignSetup, initial_record, campaign_step
+    from bogiesim.wear.campaign import CampaignSetup, campaign_step, initial_record
 
     setup = CampaignSetup.from_config(tiny_config(max_update_depth_mm=1e-4, max_substeps=3, until_km=200.0))
     x = np.array(list(setup.vehicle.design().values()))
