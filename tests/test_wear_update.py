@@ -43,6 +43,28 @@ def test_smoothing_conserves_volume_and_spreads():
         smooth_depth(np.r_[GRID[:10], GRID[10:] + 1e-5], d, 1e-3)
 
 
+def test_three_pass_smoothing_keeps_the_variance_and_has_no_step():
+    """passes = 3: three boxes of window / sqrt(3): the volume and (to the grid's rounding of each box) the
+    variance of one box of the window, but a spike becomes a bell without vertical edges: its largest
+    jump between neighbouring points is a fraction of the single box's (whose edges jump by the whole
+    height)."""
+    d = np.zeros(GRID.size)
+    d[500] = 1e-4  # one narrow deposit
+    one = smooth_depth(GRID, d, 2e-3)
+    three = smooth_depth(GRID, d, 2e-3, passes=3)
+    assert three.sum() == pytest.approx(d.sum(), rel=1e-13)
+    x = GRID - GRID[500]
+
+    def var(a):
+        return float(np.sum(a * x**2) / np.sum(a))
+
+    assert var(three) == pytest.approx(var(one), rel=0.25)
+    assert np.max(np.abs(np.diff(one))) == pytest.approx(one.max(), rel=1e-12)  # the box's vertical edges
+    assert np.max(np.abs(np.diff(three))) < 0.25 * three.max()
+    with pytest.raises(ConfigError, match="passes"):
+        smooth_depth(GRID, d, 2e-3, passes=0)
+
+
 def test_apply_wear_removes_the_depth(wheel):
     d = 0.5e-3 * np.exp(-0.5 * (GRID / 0.01) ** 2)
     worn = apply_wear(wheel, GRID, d, max_step_depth_m=1e-3)

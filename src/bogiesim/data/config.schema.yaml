@@ -406,6 +406,10 @@ properties:
           until_km: {type: number, exclusiveMinimum: 0, maximum: 10000000, default: 250000.0}
           # moving-window smoothing of each step's depth (bogiesim.wear.smooth_depth), mm
           smoothing_mm: {type: number, minimum: 0, maximum: 20, default: 2.0}
+          # passes of the moving average, each over smoothing_mm / sqrt(passes) (the same variance): 3
+          # is the quadratic B-spline, smooth where a narrow flange-contact deposit would otherwise leave
+          # a step in the worn profile; 1 is the plain box
+          smoothing_passes: {type: integer, minimum: 1, maximum: 8, default: 3}
           # a step that would remove more than this anywhere stops the campaign
           max_step_depth_mm: {type: number, exclusiveMinimum: 0, maximum: 5, default: 0.5}
           # adaptive update: a step whose wear rate would remove more than this (smoothed maximum) is run

@@ -80,7 +80,7 @@ class CampaignSettings:
     """The ``wear.campaign`` section in SI: ``step`` and ``until`` (m of running), ``smoothing`` window,
     ``max_step_depth``, lateral ``grid_step``, contact-table ``table_dy``, output interval ``out_dt`` (s) of
     the wear runs, ``conicity_amplitude`` (m), ``width_fraction``, ``distribution_samples``; the adaptive
-    update's ``max_update_depth`` (m) and ``max_substeps``."""
+    update's ``max_update_depth`` (m) and ``max_substeps``; ``smoothing_passes`` of the moving average."""
 
     step: float
     until: float
@@ -94,6 +94,7 @@ class CampaignSettings:
     distribution_samples: int
     max_update_depth: float = 0.05e-3
     max_substeps: int = 16
+    smoothing_passes: int = 3
 
     @property
     def n_steps(self) -> int:
@@ -116,6 +117,7 @@ class CampaignSettings:
             distribution_samples=int(c["distribution_samples"]),
             max_update_depth=float(c["max_update_depth_mm"]) * MM,
             max_substeps=int(c["max_substeps"]),
+            smoothing_passes=int(c["smoothing_passes"]),
         )
 
 
@@ -462,11 +464,11 @@ def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tupl
         if cpos is None:  # Figure 11: the samples at the start of the step
             cpos, wnum = cp, wn
         t = _clock()
-        rate_max = float(np.max(smooth_depth(setup.grid, per_m, st.smoothing)))
+        rate_max = float(np.max(smooth_depth(setup.grid, per_m, st.smoothing, st.smoothing_passes)))
         length = substep_length(rate_max, st.step - done, n_sub, st)
         n_sub += 1
         raw = per_m * length
-        smoothed = smooth_depth(setup.grid, raw, st.smoothing)
+        smoothed = smooth_depth(setup.grid, raw, st.smoothing, st.smoothing_passes)
         try:
             worn = apply_wear(wheel, setup.grid, smoothed, st.max_step_depth)
         except ProfileError as e:

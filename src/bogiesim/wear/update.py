@@ -44,11 +44,22 @@ def _uniform_step(grid):
     return ds
 
 
-def smooth_depth(grid_m, depth_m, window_m: float) -> np.ndarray:
+def smooth_depth(grid_m, depth_m, window_m: float, passes: int = 1) -> np.ndarray:
     """Volume-conserving moving average of ``depth_m`` (..., len(grid)) over a full width ``window_m`` (m)
     on the uniform ``grid_m``: a box of 2h + 1 points, h = round(window / (2 ds)), weights 1/(2h + 1),
     the weight falling beyond an end reflected back onto the grid (module docstring). window < 3 ds
-    returns a copy."""
+    returns a copy. ``passes`` > 1 applies ``passes`` boxes of width window / sqrt(passes) each: the same
+    variance as one box of ``window`` (window² / 12), but a smooth kernel (three passes: the quadratic
+    B-spline, continuous with a continuous slope), so that a narrow deposit (a flange contact's patch)
+    does not become a rectangle with vertical edges."""
+    passes = int(passes)
+    if passes < 1:
+        raise ConfigError(f"smooth_depth: passes = {passes!r} must be >= 1")
+    if passes > 1:
+        d = np.asarray(depth_m, dtype=float)
+        for _ in range(passes):
+            d = smooth_depth(grid_m, d, window_m / math.sqrt(passes))
+        return d
     ds = _uniform_step(grid_m)
     w = check_range("smooth_depth window_m", window_m, 0.0, None)
     d = np.asarray(depth_m, dtype=float)
