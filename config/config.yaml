@@ -275,11 +275,11 @@ wear:
     law: archard_kth              # Archard with the KTH (Jendel) map; usfd: the USFD T-gamma function
     # calibration (docs/physics.md §7.6), a documented fit: on the elastic tables the published map wears
     # the new S1002CN wheel of the baseline design (Table 3's D) 3.56 mm in the first 10^4 km of this route
-    # and the worn-in wheel far less (with k_scale 0.0126, first step 0.045 mm, the 25 x 10^4 km average was
-    # 0.0105 mm per 10^4 km). 0.054 = 0.0126 x 4.3 puts that average at 0.030 mm per 10^4 km, inside the
-    # 0.03-0.06 measured on Chinese EMUs on predominantly tangent lines (0.081, aimed at 0.045, wears D's
-    # flange root into a fold at step 24). One factor for every design: it scales the wear, not the ranking.
-    k_scale: 0.054
+    # and the worn-in wheel far less. 0.060 puts D's average over 25 x 10^4 km at 0.031 mm per 10^4 km,
+    # inside the 0.03-0.06 measured on Chinese EMUs on predominantly tangent lines (0.054: 0.028; 0.086:
+    # 0.064, the flange root's wear taking over after 18 x 10^4 km). One factor for every design: it
+    # scales the wear, not the ranking.
+    k_scale: 0.060
   route:
     # Table 4 of the paper (a Chinese high-speed line), shares of the mileage in % (sum 100); each curve is
     # simulated once per step as a left curve: right curves by mirror symmetry, both running directions by

@@ -277,15 +277,15 @@ def test_worn_profile_files_read_back_through_the_project_reader(tmp_path):
 def test_calibrated_first_step_of_the_baseline_is_the_documented_one():
     """The calibration chain (elastic contact tables, the KTH map, wear.model.k_scale, the route, the adaptive
     update): the default config's first 10^4 km step of the baseline design (Table 3's D) wears the new
-    wheel 0.102 mm (docs/physics.md §7.6; 25 x 10^4 km of it average 0.030 mm per 10^4 km, inside the
+    wheel 0.114 mm (docs/physics.md §7.6; 25 x 10^4 km of it average 0.031 mm per 10^4 km, inside the
     0.03-0.06 measured on Chinese EMUs: `bogiesim wear`). A change to the contact, the law or the route that
     moves this step means the calibration has to be redone, which this test says."""
     from bogiesim.wear.campaign import CampaignSetup, campaign_step, initial_record
 
     cfg = load_config(ROOT / "config" / "config.yaml")
     setup = CampaignSetup.from_config(cfg)
-    assert setup.model.k_scale == pytest.approx(0.054)
+    assert setup.model.k_scale == pytest.approx(0.060)
     x = np.array(list(setup.vehicle.design().values()))
     rec, _ = campaign_step(setup, x, initial_record(setup, x))
-    assert rec.max_depth == pytest.approx(0.102e-3, rel=0.05)
+    assert rec.max_depth == pytest.approx(0.1144e-3, rel=0.03)
     assert rec.substeps >= 2  # the running-in step is deeper than one 0.05 mm update
