@@ -96,17 +96,155 @@ def test_fold_and_hysteresis_on_a_system_with_a_known_fold(bracket):
     lin = type(
         "L", (), {"speed": toy.V_HOPF, "status": "hopf", "frequency_hz": 2.0, "label": "bogie hunting"}
     )
-    fold = {"status": "fold", "lo": lo, "hi": hi, "x_hi": None}
+    fold = {"status": "fold", "lo": lo, "hi": hi, "x_hi": None, "amplitude": 4e-3 + (hi - toy.V_FOLD) * 1e-5}
     summ = bf.summary(branches, s, lin, fold, 0.2)
-    assert summ["bifurcation_type"] == "subcritical"
+    assert summ["bifurcation_type"] == "subcritical" and "hysteresis" in summ["type_reason"]
     assert summ["nonlinear_critical_speed_m_per_s"] == pytest.approx(toy.V_FOLD, abs=bracket / 2)
     assert summ["small_branch_onset_m_per_s"] == 180.0
+    # without a bisection of its own the small kick's loss of stability is bracketed by the grid
+    lost = (summ["small_kick_instability_lo_m_per_s"], summ["small_kick_instability_hi_m_per_s"])
+    assert lost == (160.0, 180.0)
+    assert summ["hysteresis_m_per_s"] == pytest.approx(170.0 - 0.5 * (lo + hi))
     assert summ["top_amplitude_m"] == pytest.approx(4e-3 + (240.0 - toy.V_FOLD) * 1e-5)
-    # a Hopf point below the fold: a cycle only at or above the linear critical speed, supercritical
+    # the type comes from the two sweeps, not from the linear model: a Hopf speed on the cone below the
+    # fold (the old rule's "supercritical") leaves it subcritical, and the cone's speed is still reported
     lin.speed = 100.0
-    assert bf.summary(branches, s, lin, fold, 0.2)["bifurcation_type"] == "supercritical"
-    lin.speed = hi + 0.5 * bracket  # a cycle below the Hopf point, but by less than the fold's accuracy
-    assert bf.summary(branches, s, lin, fold, 0.2)["bifurcation_type"] == "supercritical"
+    summ = bf.summary(branches, s, lin, fold, 0.2)
+    assert summ["bifurcation_type"] == "subcritical" and summ["linear_critical_speed_m_per_s"] == 100.0
+
+
+class _SuperToy(_Toy):
+    """A supercritical Hopf bifurcation at V_HOPF: from any start the run settles on the cycle of amplitude
+    A0 sqrt((v - V_HOPF) / 1 m/s) above V_HOPF and on the stationary solution below; no hysteresis."""
+
+    V_HOPF, A0 = 151.3, 1e-4
+
+    def point(self, v, x0):
+        self.calls.append(float(v))
+        amp = self.A0 * math.sqrt(v - self.V_HOPF) if v > self.V_HOPF else 0.0
+        row = {"amplitude_m": amp, "settled": True, "stationary": amp < STATIONARY_AMPLITUDE, "status": "ok",
+               "t_end_s": 10.0, "speed_m_per_s": float(v)}  # fmt: skip
+        return row, np.full(3, amp)
+
+
+def _study(toy, s):
+    """The bifurcation() pipeline on a toy: both branches, the fold bisection and its check, the small kick's
+    bisection, the summary (without ramps and without the linear model)."""
+    store = bf._Store(None, None)
+    small = bf.small_branch(toy, store)
+    large, states = bf.large_branch(toy, store)
+    rows = [dict(r, _stationary=bf._is_stationary(r, s)) for r in large]
+    fold = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf, "x_hi": None}
+    refine = []
+    br = bf._fold_bracket(rows)
+    if br is not None:
+        i_hi, i_lo = br
+        lo, hi, x_hi, refine = bf.refine_fold(toy, store, rows[i_hi]["speed_m_per_s"], states[i_hi],
+                                              rows[i_lo]["speed_m_per_s"])  # fmt: skip
+        coarse = (lo, hi)
+        lo, hi, x_hi, check = bf.refine_fold(toy, store, hi, x_hi, lo, width=0.5 * (hi - lo), batch="check")
+        refine += check
+        amp = {r["speed_m_per_s"]: r["amplitude_m"] for r in rows + refine}
+        fold = {"status": "fold", "lo": lo, "hi": hi, "x_hi": x_hi, "i_hi": i_hi, "coarse": coarse,
+                "amplitude": amp[hi]}  # fmt: skip
+    onset, onset_rows = None, []
+    ob = bf._onset_bracket(small, s)
+    if ob is not None:
+        o_lo, o_hi, onset_rows = bf.refine_onset(toy, store, *ob)
+        onset = (o_lo, o_hi)
+    branches = pd.DataFrame(small + onset_rows + [bf._public(r) for r in rows + refine],
+                            columns=list(bf.BRANCH_COLUMNS))  # fmt: skip
+    lin = type("L", (), {"speed": math.inf, "status": "stable in range", "frequency_hz": 0.5, "label": "x"})
+    return bf.summary(branches, s, lin, fold, 0.2, onset=onset), refine, onset_rows
+
+
+def test_bifurcation_type_from_the_sweeps_on_synthetic_branches():
+    """Sub-, supercritical and no cycle from the two brute-force sweeps of systems with a known answer: the
+    subcritical toy (fold 123.4, stationary solution unstable from 180) has hysteresis beyond both
+    bisected brackets; the supercritical one (Hopf at 151.3, the cycle growing from zero) has the fold of its
+    large branch and the small kick's loss of stability in the same 1.25 m/s, and the bisection's check
+    halving changes the fold by a quarter of the bracket; a system without a cycle has neither."""
+    s = BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, fold_bracket=2.0)
+    sub, _, onset_rows = _study(_Toy(s), s)
+    assert sub["bifurcation_type"] == "subcritical" and sub["fold_status"] == "fold"
+    assert sub["fold_lo_m_per_s"] < _Toy.V_FOLD <= sub["fold_hi_m_per_s"]
+    assert sub["small_kick_instability_lo_m_per_s"] < _Toy.V_HOPF <= sub["small_kick_instability_hi_m_per_s"]
+    assert sub["small_kick_instability_hi_m_per_s"] - sub["small_kick_instability_lo_m_per_s"] <= 2.0
+    assert len(onset_rows) == 4 and {r["method"] for r in onset_rows} == {"brute_force_small"}
+    assert sub["fold_bracket_width_m_per_s"] <= 1.0 + 1e-9  # bisected to <= 2, then halved once more
+    assert sub["fold_change_on_halving_m_per_s"] == pytest.approx(0.25 * 1.25)
+    assert sub["hysteresis_m_per_s"] == pytest.approx(_Toy.V_HOPF - _Toy.V_FOLD, abs=2.0)
+
+    sup, _, _ = _study(_SuperToy(s), s)
+    assert sup["bifurcation_type"] == "supercritical", sup["type_reason"]
+    assert sup["fold_lo_m_per_s"] < _SuperToy.V_HOPF <= sup["fold_hi_m_per_s"]
+    lo, hi = sup["small_kick_instability_lo_m_per_s"], sup["small_kick_instability_hi_m_per_s"]
+    assert lo < _SuperToy.V_HOPF <= hi
+    assert sup["fold_amplitude_m"] < bf.CONTINUOUS_AMPLITUDE and abs(sup["hysteresis_m_per_s"]) < 2.0
+
+    class _Quiet(_Toy):
+        def point(self, v, x0):
+            self.calls.append(float(v))
+            return {"amplitude_m": 0.0, "settled": True, "stationary": True, "status": "ok", "t_end_s": 10.0,
+                    "speed_m_per_s": float(v)}, np.zeros(3)  # fmt: skip
+
+    none, _, _ = _study(_Quiet(s), s)
+    assert none["bifurcation_type"] == "no limit cycle" and none["fold_status"] == "no limit cycle"
+    assert none["small_kick_instability_hi_m_per_s"] == math.inf
+    assert none["fold_change_on_halving_m_per_s"] == -1
+
+
+def test_bifurcation_type_rule():
+    """The rule itself (bifurcation_type) at its edges: separations within the tolerance count as no
+    hysteresis; a large jump without hysteresis, a loss of stability below the fold and a cycle only the
+    small kick finds are undetermined; a large cycle with a small kick that never grows is subcritical."""
+    kmh = KMH
+    fold = {"status": "fold", "lo": 200 * kmh, "hi": 201 * kmh, "amplitude": 0.2e-3}
+    tol = 2 * kmh
+    t = bf.bifurcation_type
+    assert t(fold, (202.5 * kmh, 203.5 * kmh), 100 * kmh, 900 * kmh, tol)[0] == "supercritical"  # 1.5 apart
+    assert t(fold, (203.5 * kmh, 204.5 * kmh), 100 * kmh, 900 * kmh, tol)[0] == "subcritical"  # 2.5 apart
+    assert t(fold, (197.5 * kmh, 198.5 * kmh), 100 * kmh, 900 * kmh, tol)[0] == "supercritical"  # 1.5 below
+    low, why, _ = t(fold, (190 * kmh, 191 * kmh), 100 * kmh, 900 * kmh, tol)
+    assert low == "undetermined" and "below the fold" in why
+    jump, why, _ = t(dict(fold, amplitude=6e-3), (200 * kmh, 201 * kmh), 100 * kmh, 900 * kmh, tol)
+    assert jump == "undetermined" and "6.00 mm" in why
+    assert t(fold, None, 100 * kmh, 900 * kmh, tol)[0] == "subcritical"
+    none = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf}
+    assert t(none, None, 100 * kmh, 900 * kmh, tol)[0] == "no limit cycle"
+    assert t(none, (300 * kmh, 301 * kmh), 100 * kmh, 900 * kmh, tol)[0] == "undetermined"
+    low_end = {"status": "cycle down to the lowest speed", "lo": 0.0, "hi": 100 * kmh, "amplitude": 6e-3}
+    assert t(low_end, (300 * kmh, 301 * kmh), 100 * kmh, 900 * kmh, tol)[0] == "subcritical"
+    assert t(low_end, (0.0, 100 * kmh), 100 * kmh, 900 * kmh, tol)[0] == "undetermined"
+
+
+def test_ramps_are_slowed_down_while_they_lag_the_fold():
+    """_ramps on a runner whose ramp loses the cycle a lag of (20 s x rate) below the fold at 123.4 m/s:
+    the configured rate and its half, then halved again until the lag is at most 2 km/h (rate 0.0625 m/s2:
+    lag 1.25 m/s = 4.5 km/h, 0.03125: 2.25 km/h, 0.015625: 1.1 km/h), and never beyond MAX_RAMP_HALVINGS."""
+    s = BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, ramp_rate=0.25,
+                            ramp_margin=20.0)  # fmt: skip
+
+    class _RampToy(_Toy):
+        def ramp(self, v0, v1, rate, x0):
+            self.calls.append(("ramp", rate))
+            v = np.linspace(v0, v1, 2001)
+            amp = np.where(v > 123.4 - 20 * rate, 4e-3, 0.0)
+            return pd.DataFrame({"speed_m_per_s": v, "amplitude_m": amp, "status": "ok"})
+
+    toy = _RampToy(s)
+    store = bf._Store(None, None)
+    large, states = bf.large_branch(toy, store)
+    rows = [dict(r, _stationary=bf._is_stationary(r, s)) for r in large]
+    fold = {"status": "fold", "lo": 123.0, "hi": 123.8, "x_hi": states[5], "i_hi": 5}
+    out, info = bf._ramps(toy, store, rows, states, fold, "T", "P")
+    assert info["rates"] == [0.25, 0.125, 0.0625, 0.03125, 0.015625]
+    assert 0.5 * (123.0 + 123.8) - info["estimates"][-1] <= bf.RAMP_LAG_TARGET
+    assert info["start_m_per_s"] == 160.0 and info["end_m_per_s"] == pytest.approx(103.0)  # 20 above / below
+    assert {r["ramp_rate_m_per_s2"] for r in out} == set(info["rates"])
+    far = dict(fold, lo=150.0, hi=150.8)  # the cycle survives every ramp: capped at 2 + MAX_RAMP_HALVINGS
+    _, info = bf._ramps(_RampToy(s), bf._Store(None, None), rows, states, far, "T", "P")
+    assert len(info["rates"]) == 2 + bf.MAX_RAMP_HALVINGS
 
 
 def test_ramp_fold_estimate_from_a_known_amplitude_history():
@@ -171,6 +309,12 @@ def test_critical_speed_table_units():
     }
     t = bf.critical_speed_table(pd.DataFrame([row]))
     assert t["nonlinear_critical_speed_kmh"].iloc[0] == pytest.approx(360.0)
+    more = {"fold_bracket_width_m_per_s": -1.0, "fold_change_on_halving_m_per_s": 0.25,
+            "fold_amplitude_m": 2e-4, "ramp_rate_m_per_s2": 0.25 / 3.6}  # fmt: skip
+    full = bf.critical_speed_table(pd.DataFrame([{**row, **more}])).iloc[0]
+    assert full["fold_bracket_width_kmh"] == -1.0 and full["fold_change_on_halving_kmh"] == pytest.approx(0.9)
+    assert full["ramp_rate_kmh_per_s"] == pytest.approx(0.25)
+    assert full["fold_amplitude_mm"] == pytest.approx(0.2)
     assert t["linear_critical_speed_kmh"].iloc[0] == math.inf and t["ramp_fold_change_kmh"].iloc[0] == -1.0
     assert t["top_amplitude_mm"].iloc[0] == pytest.approx(6.0)
 
@@ -235,7 +379,8 @@ def test_cli_critical_speed_json(capsys):
         "equivalent_conicity",
     ):
         assert k in out, k
-    assert out["bifurcation_type"] in ("subcritical", "supercritical", "no limit cycle")
+    assert out["bifurcation_type"] in ("subcritical", "supercritical", "no limit cycle", "undetermined")
+    assert out["type_reason"] and len(out["small_kick_instability_kmh"]) == 2
     assert out["speed_range_kmh"] == [300.0, 700.0] and 0.1 < out["equivalent_conicity"] < 0.3
     assert out["linear_critical_speed_kmh"] is None or out["linear_critical_speed_kmh"] > 0
 
@@ -275,7 +420,7 @@ def test_points_resume_from_a_checkpoint(tmp_path):
     """Every finished point is kept; a second study with the same settings runs nothing and returns the
     same rows; a changed start state (another kick) is run afresh, and the points after it are taken from
     the store only because they start from bit for bit the same state (the toy's cycle does not remember
-    the kick)."""
+    the kick), down to the fold; below it the branch restarts from the (changed) kick, run afresh."""
     from bogiesim.parallel import Progress
     from bogiesim.state import Checkpoint
 
@@ -288,4 +433,4 @@ def test_points_resume_from_a_checkpoint(tmp_path):
     assert rows1 == rows2 and len(first.calls) == 8 and second.calls == [] and prog.done == 8
     third = _Toy(BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, kick_large=9e-3))
     bf.large_branch(third, bf._Store(ck, None))
-    assert third.calls == [240.0]
+    assert third.calls == [240.0, 100.0]  # 120 continues from the cycle at 140, 100 restarts from the kick

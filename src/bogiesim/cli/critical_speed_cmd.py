@@ -6,8 +6,9 @@ out take the config's vehicle values). Builds the pair's contact table from the 
 brute-force branches from a small and a large kick, bisects the fold and ramps through it
 (bogiesim.stability.bifurcation, settings from the config's ``stability:`` section; ``--speed-range``
 narrows its speed range), and prints the linear critical speed (on the pair's equivalent conicity), the
-nonlinear critical speed (the fold) with its bracket and the ramp's estimate, the bifurcation type and the
-limit-cycle amplitude at the top speed. A full default-config run takes tens of seconds.
+nonlinear critical speed (the fold) with its bracket, the small kick's loss of stability with its bracket,
+the ramp's estimate and lag, the bifurcation type from the two sweeps with its reason, and the limit-cycle
+amplitude at the top speed. A full default-config run takes 5-25 s.
 """
 
 from __future__ import annotations
@@ -33,6 +34,11 @@ def _kmh(v):
     from ..units import KMH
 
     return v / KMH if math.isfinite(v) else v
+
+
+def _marked(v):
+    """km/h, or None for the -1 "none" marker."""
+    return _kmh(v) if v >= 0 else None
 
 
 def run(args):
@@ -67,19 +73,31 @@ def run(args):
         "conicity_amplitude_mm": settings.conicity_amplitude / MM,
         "speed_range_kmh": [settings.speed_min / KMH, settings.speed_max / KMH],
         "linear_critical_speed_kmh": _kmh(s["linear_critical_speed_m_per_s"]),
+        "linear_model": "equivalent cone (EN 15302 conicity of the pair)",
         "linear_status": s["linear_status"],
         "linear_frequency_hz": s["linear_frequency_hz"],
         "linear_mode": s["linear_label"],
         "nonlinear_critical_speed_kmh": _kmh(s["nonlinear_critical_speed_m_per_s"]),
         "fold_bracket_kmh": [_kmh(s["fold_lo_m_per_s"]), _kmh(s["fold_hi_m_per_s"])],
         "fold_status": s["fold_status"],
+        "fold_bracket_width_kmh": _marked(s["fold_bracket_width_m_per_s"]),
+        "fold_change_on_halving_kmh": _marked(s["fold_change_on_halving_m_per_s"]),
+        "fold_amplitude_mm": s["fold_amplitude_m"] / MM,
+        "small_kick_instability_kmh": [
+            _kmh(s["small_kick_instability_lo_m_per_s"]),
+            _kmh(s["small_kick_instability_hi_m_per_s"]),
+        ],
         "ramp_fold_kmh": _kmh(s["ramp_fold_m_per_s"]),
         "ramp_fold_change_on_halving_kmh": _kmh(s["ramp_fold_change_m_per_s"])
         if s["ramp_fold_change_m_per_s"] >= 0
         else None,
         "ramp_status": s["ramp_status"],
+        "ramp_rate_kmh_per_s": s["ramp_rate_m_per_s2"] / KMH,
+        "ramp_lag_kmh": _kmh(s["ramp_lag_m_per_s"]),
         "small_kick_onset_kmh": _kmh(s["small_branch_onset_m_per_s"]),
         "bifurcation_type": s["bifurcation_type"],
+        "type_reason": s["type_reason"],
+        "hysteresis_kmh": s["hysteresis_m_per_s"] / KMH,
         "top_speed_kmh": _kmh(s["top_speed_m_per_s"]),
         "limit_cycle_amplitude_at_top_speed_mm": s["top_amplitude_m"] / MM,
         "top_speed_status": s["top_status"],
@@ -95,13 +113,18 @@ def run(args):
           f"{s['linear_frequency_hz']:.2f} Hz)")  # fmt: skip
     lo, hi = out["fold_bracket_kmh"]
     print(f"  nonlinear critical speed: {out['nonlinear_critical_speed_kmh']:.1f} km/h ({s['fold_status']}; "
-          f"bracket {lo:.1f}-{hi:.1f} km/h)")  # fmt: skip
+          f"bracket {lo:.2f}-{hi:.2f} km/h)")  # fmt: skip
+    slo, shi = out["small_kick_instability_kmh"]
+    grows = f"{slo:.2f}-{shi:.2f} km/h" if shi < float("inf") else "nowhere in the range"
+    print(f"  small kick grows from:    {grows}")
     if out["ramp_fold_change_on_halving_kmh"] is None:
         print(f"  ramp:                     {s['ramp_status']}")
     else:
-        print(f"  ramp estimate:            {out['ramp_fold_kmh']:.1f} km/h "
-              f"(changes {out['ramp_fold_change_on_halving_kmh']:.1f} km/h on halving the rate)")  # fmt: skip
-    print(f"  bifurcation type:         {s['bifurcation_type']}")
+        change = out["ramp_fold_change_on_halving_kmh"]
+        rate = out["ramp_rate_kmh_per_s"]
+        print(f"  ramp estimate:            {out['ramp_fold_kmh']:.1f} km/h at {rate:.4g} km/h/s "
+              f"(changes {change:.1f} km/h on halving the rate)")  # fmt: skip
+    print(f"  bifurcation type:         {s['bifurcation_type']} ({s['type_reason']})")
     print(f"  amplitude at {out['top_speed_kmh']:g} km/h:     "
           f"{out['limit_cycle_amplitude_at_top_speed_mm']:.2f} mm ({s['top_status']})")  # fmt: skip
     if out["unsettled_speeds_kmh"]:

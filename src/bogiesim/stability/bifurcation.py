@@ -12,21 +12,30 @@ amplitude, at rest, everything else centred and at rest, the Maxwell damper stat
 
 Branches (method column of the table):
 
-* ``brute_force_small``: at each speed of the grid, a run from the small kick (independent runs).
+* ``brute_force_small``: at each speed of the grid, a run from the small kick (independent runs). The
+  lowest grid speed where it loses stability (:func:`_lost`: it settles on a cycle, fails, or ends
+  unsettled above its kick) and the grid speed below bracket the small kick's loss of stability, bisected
+  like the fold (each midpoint a run from the small kick) to at most ``fold_bracket``.
 * ``brute_force_large``: from the large kick at the top speed, then downward in speed, each speed starting
   from the settled end state of the speed above (``continue_large``; the full state with the damper states,
-  SimResult.x_end), so the branch follows the cycle down to where it dies; a run that ends derailed, off
-  the table or diverged is restarted from the large kick at the next speed. Without ``continue_large``
-  every speed starts from the large kick. The step where the branch first falls to the stationary solution
-  brackets the fold; the bracket is then halved (a run at the midpoint from the cycle state at its upper
-  end) until it is at most ``fold_bracket`` wide: the fold to ± fold_bracket / 2.
-* ``ramp``: from the settled cycle of the large branch ``ramp_margin`` above the fold bracket, the speed
-  falls at the constant rate ``ramp_rate`` (a speed table over distance, bogiesim.vehicle.inputs) to
-  ``ramp_margin`` below it (below speed_min if need be), and again at half the rate. Amplitude along the
+  SimResult.x_end) while that is a cycle, so the branch follows the cycle down to where it dies; after a
+  point that fell to the stationary solution, or a run that ended derailed, off the table or diverged, the
+  next speed starts from the large kick again (on ideal track a run continued from the centred state stays
+  centred even where that is unstable, so it could not find a cycle region lower down). Without
+  ``continue_large`` every speed starts from the large kick. The lowest step where the branch falls from a
+  cycle to the stationary solution brackets the fold; the bracket is then halved (a run at the midpoint
+  from the cycle state at its upper end) until it is at most ``fold_bracket`` wide, and halved once more
+  as the check: the change of its midpoint in that last halving is reported with the bracket's width.
+* ``ramp``: from the settled cycle of the large branch ``ramp_margin`` above the fold bracket (inside the
+  run of cycles directly above it), the speed falls at the constant rate ``ramp_rate`` (a speed table over
+  distance, bogiesim.vehicle.inputs) to ``ramp_margin`` below it (below speed_min if need be), and again at
+  half the rate; while the slowest ramp still lags the bisected fold by more than RAMP_LAG_TARGET (2 km/h)
+  or does not pass it, at half that rate again, at most MAX_RAMP_HALVINGS more times. Amplitude along the
   ramp: half the peak-to-peak range of y over a centred sliding window of ``window`` s, at the speed of the
   window centre. The ramp's fold estimate is the speed at which that amplitude first falls below
   ``stationary_amplitude``; it lags the true fold by the decay time of the dying cycle times the rate, so
-  it converges as the rate falls, and the change on halving the rate is reported with it (docs/physics.md).
+  it converges as the rate falls: the table gives the slowest rate's estimate, its lag below the bisected
+  fold and its change from the rate twice as fast (a cross-check of the bisection).
 
 Amplitude and settling criterion (:func:`settled_amplitude`): the wheelset-0 lateral displacement y of a run;
 its amplitude A = half the peak-to-peak range over the last ``window`` seconds. The run is *settled* when
@@ -37,11 +46,15 @@ seconds, each continued from the last one's end state, until it settles or ``max
 that leaves the contact table, derails or diverges is marked by its status, and an unsettled one is marked
 unsettled: never a silent NaN (such a point's amplitude is the largest |y| it reached).
 
-Type of bifurcation: subcritical when the large branch still holds a cycle below the linear (Hopf)
-critical speed (bogiesim.stability.linear.linear_critical_speed on the equivalent-conicity contact of the
-pair's equivalent conicity) by more than the fold bracket (without a fold: the small branch's first
-unstable speed, by more than the speed step), supercritical otherwise; "no limit cycle" when no branch
-shows one in the speed range.
+Type of bifurcation (:func:`bifurcation_type`), from the real-profile sweeps themselves: the small kick's
+loss of stability against the large branch's fold. Subcritical when the fold lies below the loss of
+stability by more than ``fold_bracket`` beyond both brackets (hysteresis); supercritical when the two agree
+to within that and the cycle appears small (at most CONTINUOUS_AMPLITUDE: it grows from small amplitude);
+"no limit cycle" when neither branch holds a cycle in the range; otherwise "undetermined", with the reason.
+The linear critical speed (the Hopf point of the linearised model on the equivalent-conicity contact of the
+pair's conicity, bogiesim.stability.linear) is reported beside it, not used for the type: the two models
+differ in their contact, and the real tables' kink at the centre makes a Hopf point of the real-profile
+model ill-defined (docs/physics.md §10).
 
 Everything SI (m, s, m/s); :func:`settings_from_config` is the config boundary (km/h, mm, km/h/s).
 """
@@ -323,48 +336,75 @@ def _key(x) -> bytes:
     return np.ascontiguousarray(x, dtype=float).tobytes()
 
 
-def small_branch(runner: _Runner, store: _Store, design="", pair="") -> list:
+def _lost(row: dict, s: BifurcationSettings) -> bool:
+    """Whether a small-kick run shows the stationary solution unstable: it settled on a cycle (amplitude >=
+    stationary_amplitude), it failed (derailed, left the table, diverged), or it did not settle and ends
+    above the kick it started from (still growing). An unsettled run below its kick is still decaying."""
+    if row["status"] == "unsettled":
+        return float(row["amplitude_m"]) > float(row["kick_m"])
+    if row["status"] != "ok":
+        return True
+    return float(row["amplitude_m"]) >= s.stationary_amplitude
+
+
+def small_branch(runner: _Runner, store: _Store, design="", pair="", states: list | None = None) -> list:
+    """The small-kick run at every speed of the grid (rows ascending in speed); ``states``, when given, is
+    filled with each run's end state (None after a failed run)."""
     s = runner.s
     x0 = kick_state(s.kick_small)
     rows = []
     for i, v in enumerate(s.speeds):
-        row, _ = store.get("small", i, ("small", float(v), _key(x0)), lambda v=v: runner.point(v, x0))
+        row, x = store.get("small", i, ("small", float(v), _key(x0)), lambda v=v: runner.point(v, x0))
         rows.append(_branch_row(row, "brute_force_small", s.kick_small, design, pair))
+        if states is not None:
+            states.append(x)
     return rows
 
 
 def large_branch(runner: _Runner, store: _Store, design="", pair=""):
-    """The large branch downward in speed, and per speed the end state (None after a failed run)."""
+    """The large branch downward in speed, and per speed the end state (None after a failed run). A speed
+    starts from the end state of the speed above while that is a cycle (or an unsettled motion), otherwise
+    (the top speed, after a point that fell to the stationary solution or failed) from the large kick: on
+    ideal track a run continued from the centred state stays centred even where that state is unstable,
+    so it could not find a cycle region lower down."""
     s = runner.s
     kick = kick_state(s.kick_large)
-    rows, states, x = [], [], kick
+    rows, states, x, alive = [], [], kick, False
     for i, v in enumerate(s.speeds[::-1]):
-        start = x if (s.continue_large and x is not None) else kick
+        start = x if (s.continue_large and x is not None and alive) else kick
         row, x = store.get(
             "large", i, ("large", float(v), _key(start)), lambda v=v, st=start: runner.point(v, st)
         )
-        rows.append(_branch_row(row, "brute_force_large", s.kick_large, design, pair))
+        r = _branch_row(row, "brute_force_large", s.kick_large, design, pair)
+        rows.append(r)
         states.append(x)
+        alive = not _is_stationary(r, s)
     return rows, states
 
 
 def _fold_bracket(rows):
-    """(index of the last alive point, index of the first stationary point) walking down the large branch
-    (rows from the top speed down); None when it never falls to the stationary solution."""
-    for i in range(1, len(rows)):
+    """(index of the last alive point, index of the stationary point below it) at the lowest speed where
+    the large branch (rows from the top speed down) falls from a cycle to the stationary solution; None
+    when it never does (no cycle at all, or a cycle down to the lowest speed)."""
+    if not rows or _alive(rows[-1]):
+        return None
+    for i in range(len(rows) - 1, 0, -1):
         if not _alive(rows[i]) and _alive(rows[i - 1]):
             return i - 1, i
     return None
 
 
-def refine_fold(runner: _Runner, store: _Store, v_hi, x_hi, v_lo, design="", pair=""):
+def refine_fold(runner: _Runner, store: _Store, v_hi, x_hi, v_lo, design="", pair="", width=None,
+                batch="refine"):  # fmt: skip
     """Bisection of the fold bracket (v_lo stationary, v_hi a cycle with end state x_hi), each midpoint run
-    from the cycle state at the upper end, until the bracket is at most fold_bracket wide."""
+    from the cycle state at the upper end, until the bracket is at most ``width`` (default fold_bracket)
+    wide. Returns (v_lo, v_hi, x_hi, rows)."""
+    width = runner.s.fold_bracket if width is None else width
     rows, k = [], 0
-    while v_hi - v_lo > runner.s.fold_bracket * (1 + 1e-9) and x_hi is not None:
+    while v_hi - v_lo > width * (1 + 1e-9) and x_hi is not None:
         vm = 0.5 * (v_hi + v_lo)
-        item = ("refine", float(vm), _key(x_hi))
-        row, x = store.get("refine", k, item, lambda vm=vm, xs=x_hi: runner.point(vm, xs))
+        item = (batch, float(vm), _key(x_hi))
+        row, x = store.get(batch, k, item, lambda vm=vm, xs=x_hi: runner.point(vm, xs))
         k += 1
         r = _branch_row(row, "brute_force_large", runner.s.kick_large, design, pair)
         r["_stationary"] = _is_stationary(r, runner.s)
@@ -376,6 +416,36 @@ def refine_fold(runner: _Runner, store: _Store, v_hi, x_hi, v_lo, design="", pai
         else:  # a failed run inside the bracket: nothing to continue from
             break
     return v_lo, v_hi, x_hi, rows
+
+
+def _onset_bracket(rows_small, s):
+    """(v_lo, v_hi): v_hi the lowest grid speed whose small-kick run lost stability (:func:`_lost`), v_lo the
+    grid speed below it (0.0 when v_hi is the lowest speed: the loss lies at or below the range); None
+    when the small kick never grows."""
+    for i, r in enumerate(rows_small):
+        if _lost(r, s):
+            return (rows_small[i - 1]["speed_m_per_s"] if i > 0 else 0.0), r["speed_m_per_s"]
+    return None
+
+
+def refine_onset(runner: _Runner, store: _Store, v_lo, v_hi, design="", pair=""):
+    """Bisection of the small branch's loss of stability (v_lo: the small kick decays, v_hi: it grows), each
+    midpoint a run from the small kick, until the bracket is at most fold_bracket wide (none when v_lo is
+    0, below the range). Returns (v_lo, v_hi, rows)."""
+    s = runner.s
+    x0 = kick_state(s.kick_small)
+    rows, k = [], 0
+    while v_lo > 0.0 and v_hi - v_lo > s.fold_bracket * (1 + 1e-9):
+        vm = 0.5 * (v_hi + v_lo)
+        row, _ = store.get("onset", k, ("onset", float(vm), _key(x0)), lambda vm=vm: runner.point(vm, x0))
+        k += 1
+        r = _branch_row(row, "brute_force_small", s.kick_small, design, pair)
+        rows.append(r)
+        if _lost(r, s):
+            v_hi = vm
+        else:
+            v_lo = vm
+    return v_lo, v_hi, rows
 
 
 def ramp_fold(ramp: pd.DataFrame, stationary_amplitude: float) -> float:
@@ -392,42 +462,93 @@ def ramp_fold(ramp: pd.DataFrame, stationary_amplitude: float) -> float:
 
 def bifurcation(params, wr, settings: BifurcationSettings, conicity: float, design: str = "", pair: str = "",
                 checkpoint=None, progress=None, h=None, creep_table=None):  # fmt: skip
-    """Both brute-force branches, the fold refinement and the ramps of vehicle ``params`` on contact ``wr``
-    (run.WheelRailArrays of the pair), and the critical speeds (module docstring). ``conicity``: the pair's
-    equivalent conicity for the linear critical speed. ``checkpoint``: a bogiesim.state.Checkpoint that
-    keeps every finished point (a rerun resumes); ``progress``: a bogiesim.parallel.Progress counting runs.
+    """Both brute-force branches, the fold and loss-of-stability bisections and the ramps of vehicle
+    ``params`` on contact ``wr`` (run.WheelRailArrays of the pair), and the critical speeds (module
+    docstring). ``conicity``: the pair's equivalent conicity for the linear critical speed on the cone.
+    ``checkpoint``: a bogiesim.state.Checkpoint that keeps every finished point (a rerun resumes);
+    ``progress``: a bogiesim.parallel.Progress counting runs.
 
     Returns (branches, summary): the branch table (BRANCH_COLUMNS; ramp rows every sample of the sliding
-    amplitude, thinned to one per 0.5 km/h) and :func:`summary`'s dict."""
+    amplitude, thinned to one per 0.5 km/h) and :func:`summary`'s dict. ``branches.attrs["cycle_starts"]``:
+    the brute-force cycles a periodic branch can start from (:func:`cycle_starts`)."""
     from .linear import linear_critical_speed
 
     s = settings
     runner = _Runner(params, wr, s, creep_table=creep_table, h=h)
     store = _Store(checkpoint, progress)
-    small = small_branch(runner, store, design, pair)
+    small_states = []
+    small = small_branch(runner, store, design, pair, states=small_states)
     large, states = large_branch(runner, store, design, pair)
     rows_large = [dict(r, _stationary=_is_stationary(r, s)) for r in large]
     bracket = _fold_bracket(rows_large)
-    refine_rows, ramps = [], []
+    refine_rows, ramps, ramp_info = [], [], {}
     fold = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf, "x_hi": None}
-    if not rows_large or not _alive(rows_large[0]):
-        pass  # no cycle at the top speed: none to follow down
+    if not any(_alive(r) for r in rows_large):
+        pass  # the large kick decays at every speed
     elif bracket is None:
-        fold = {"status": "cycle down to the lowest speed", "lo": 0.0, "hi": float(s.speeds[0]), "x_hi": None}
+        fold = {"status": "cycle down to the lowest speed", "lo": 0.0, "hi": float(s.speeds[0]), "x_hi": None,
+                "amplitude": float(rows_large[-1]["amplitude_m"]), "i_hi": len(rows_large) - 1}  # fmt: skip
     else:
         i_hi, i_lo = bracket
         v_hi, v_lo = rows_large[i_hi]["speed_m_per_s"], rows_large[i_lo]["speed_m_per_s"]
         v_lo, v_hi, x_hi, refine_rows = refine_fold(runner, store, v_hi, states[i_hi], v_lo, design, pair)
-        fold = {"status": "fold", "lo": v_lo, "hi": v_hi, "x_hi": x_hi}
+        coarse = (v_lo, v_hi)
+        # the check: one more halving of the final bracket; its midpoint's change is the fold's accuracy
+        half = 0.5 * (v_hi - v_lo)
+        v_lo, v_hi, x_hi, check_rows = refine_fold(
+            runner, store, v_hi, x_hi, v_lo, design, pair, width=half, batch="refine_check"
+        )
+        refine_rows += check_rows
+        amp = {r["speed_m_per_s"]: r["amplitude_m"] for r in rows_large + refine_rows}
+        a_hi = float(amp.get(v_hi, rows_large[i_hi]["amplitude_m"]))
+        fold = {"status": "fold", "lo": v_lo, "hi": v_hi, "x_hi": x_hi, "i_hi": i_hi, "coarse": coarse,
+                "amplitude": a_hi}  # fmt: skip
         if s.ramp_rate > 0:
-            ramps = _ramps(runner, store, rows_large, states, fold, design, pair)
+            ramps, ramp_info = _ramps(runner, store, rows_large, states, fold, design, pair)
+    onset_rows, onset = [], None
+    ob = _onset_bracket(small, s)
+    if ob is not None:
+        o_lo, o_hi, onset_rows = refine_onset(runner, store, ob[0], ob[1], design, pair)
+        onset = (o_lo, o_hi)
     lin = linear_critical_speed(params, lam=conicity, speed_range=SPEED_RANGE)
-    branches = pd.DataFrame(small + [_public(r) for r in rows_large + refine_rows] + ramps,
+    branches = pd.DataFrame(small + onset_rows + [_public(r) for r in rows_large + refine_rows] + ramps,
                             columns=list(BRANCH_COLUMNS))  # fmt: skip
     branches = branches.sort_values(["method", "speed_m_per_s"], kind="stable").reset_index(drop=True)
-    summ = summary(branches, s, lin, fold, conicity, design, pair)
+    summ = summary(branches, s, lin, fold, conicity, design, pair, onset=onset, ramp_info=ramp_info)
     summ["h_s"] = runner.h
+    branches.attrs["cycle_starts"] = cycle_starts(s, rows_large, states, fold, small, small_states, onset)
     return branches, summ
+
+
+def cycle_starts(s, rows_large, states, fold, small, small_states, onset) -> dict:
+    """The settled brute-force cycles a periodic branch (bogiesim.stability.periodic) can start from, as
+    {"large": ..., "small": ...}, each {"speed_m_per_s", "amplitude_m", "x"} (x the full end state as a
+    list) or absent: "large", the large branch's cycle at the lowest grid speed of the run of cycles above
+    the fold (the grid speed above it when that lies within half a speed step of the fold, where Newton at
+    fixed speed is near singular); "small", the small branch's settled cycle at the lowest grid speed at
+    least half a step above its loss of stability."""
+    out = {}
+
+    def entry(r, x):
+        return {"speed_m_per_s": float(r["speed_m_per_s"]), "amplitude_m": float(r["amplitude_m"]),
+                "x": [float(v) for v in x]}  # fmt: skip
+
+    if fold.get("i_hi") is not None:
+        i = fold["i_hi"]
+        near = rows_large[i]["speed_m_per_s"] - fold["lo"] < 0.5 * s.speed_step
+        if i > 0 and _alive(rows_large[i - 1]) and near:
+            i -= 1
+        r = rows_large[i]
+        if states[i] is not None and r["status"] == "ok" and r["settled"]:
+            out["large"] = entry(r, states[i])
+    if onset is not None:
+        for r, x in zip(small, small_states, strict=True):
+            above = r["speed_m_per_s"] >= onset[1] + 0.5 * s.speed_step - 1e-9
+            cycle = r["status"] == "ok" and r["settled"] and r["amplitude_m"] >= s.stationary_amplitude
+            if above and cycle and x is not None:
+                out["small"] = entry(r, x)
+                break
+    return out
 
 
 def _is_stationary(row, s) -> bool:
@@ -438,32 +559,54 @@ def _public(r):
     return {k: v for k, v in r.items() if not k.startswith("_")}
 
 
+RAMP_LAG_TARGET = 2.0 * KMH  # m/s: the ramp is slowed down while it lags the bisected fold by more
+MAX_RAMP_HALVINGS = 4  # ... at most this many times beyond the configured rate and its half
+
+
 def _ramps(runner, store, rows_large, states, fold, design, pair):
-    """The ramp at ramp_rate and at half of it, from the settled cycle of the large branch at the lowest grid
-    speed >= fold hi + ramp_margin (else the fold's upper end) down to ramp_margin below the fold."""
+    """The ramp at ramp_rate and at half of it, then at half the slowest again while the slowest one lags
+    the bisected fold (midpoint) by more than RAMP_LAG_TARGET or did not pass it, at most
+    MAX_RAMP_HALVINGS more times. Each starts from the settled cycle of the large branch at the lowest grid
+    speed >= fold hi + ramp_margin inside the run of cycles directly above the fold (else that run's top,
+    else the fold's upper end) and ends ramp_margin below the fold. Returns (rows, info): info the rates and
+    estimates in order."""
     s = runner.s
     start = None
-    for r, x in zip(rows_large, states, strict=True):
-        if r["speed_m_per_s"] >= fold["hi"] + s.ramp_margin - 1e-9 and x is not None and not r["_stationary"]:
-            start = (r["speed_m_per_s"], x)
+    i = fold["i_hi"]
+    while i >= 0 and not rows_large[i]["_stationary"] and states[i] is not None:
+        start = (rows_large[i]["speed_m_per_s"], states[i])
+        if rows_large[i]["speed_m_per_s"] >= fold["hi"] + s.ramp_margin - 1e-9:
+            break
+        i -= 1
     if start is None:
         start = (fold["hi"], fold["x_hi"])
     v0, x0 = start
     if x0 is None:
-        return []
+        return [], {}
     v1 = max(fold["lo"] - s.ramp_margin, SPEED_RANGE[0])  # may go below speed_min: the fold must be passed
-    out = []
-    for k, rate in enumerate((s.ramp_rate, 0.5 * s.ramp_rate)):
+    mid = 0.5 * (fold["lo"] + fold["hi"])
+    out, rates, ests = [], [], []
+    rate, k = s.ramp_rate, 0
+    while True:
         df = store.get("ramp", k, ("ramp", float(v0), float(v1), float(rate), _key(x0)),
                        lambda rate=rate: runner.ramp(v0, v1, rate, x0))  # fmt: skip
         df = _thin(df, 0.5 * KMH)
+        est = ramp_fold(df, s.stationary_amplitude)
+        rates.append(rate)
+        ests.append(est)
         for rr in df.itertuples():
             out.append({"design": design, "pair": pair, "method": "ramp", "speed_m_per_s": rr.speed_m_per_s,
                         "speed_kmh": rr.speed_m_per_s / KMH, "amplitude_m": rr.amplitude_m,
                         "stable": rr.amplitude_m >= s.stationary_amplitude, "settled": False,
                         "status": rr.status, "kick_m": s.kick_large, "t_end_s": 0.0,
                         "ramp_rate_m_per_s2": rate})  # fmt: skip
-    return out
+        k += 1
+        if est == math.inf or k >= 2 + MAX_RAMP_HALVINGS:
+            break
+        if k >= 2 and 0.0 < est and mid - est <= RAMP_LAG_TARGET:
+            break
+        rate *= 0.5
+    return out, {"rates": rates, "estimates": ests, "start_m_per_s": v0, "end_m_per_s": v1}
 
 
 def _thin(df: pd.DataFrame, dv: float) -> pd.DataFrame:
@@ -474,49 +617,106 @@ def _thin(df: pd.DataFrame, dv: float) -> pd.DataFrame:
     return df[keep].reset_index(drop=True)
 
 
+CONTINUOUS_AMPLITUDE = 1e-3  # m: a cycle appearing at most this large, with no hysteresis, grows from zero
+
+
+def bifurcation_type(fold: dict, onset, speed_min: float, speed_max: float,
+                     tol: float) -> tuple[str, str, float]:  # fmt: skip
+    """The type of the bifurcation from the real-profile sweeps (docs/physics.md §10): ``fold`` the large
+    branch's fold (status, lo, hi, amplitude: the cycle's amplitude at hi), ``onset`` (lo, hi) the small
+    kick's loss-of-stability bracket or None, ``tol`` (m/s) the separation that counts as clear (the
+    configured fold_bracket). Returns (type, reason, hysteresis in m/s: onset midpoint minus fold
+    midpoint, NaN-free: 0.0 where there is none, a lower bound where one end lies outside the range).
+
+    * "no limit cycle": neither branch holds a cycle in the speed range;
+    * "subcritical": hysteresis, the large cycle survives below the small kick's loss of stability beyond
+      both brackets (onset lo - fold hi > tol), or the small kick never grows while a large cycle exists,
+      or the large cycle survives the lowest speed while the small kick loses stability above it;
+    * "supercritical": the brackets overlap or lie within tol of each other (no hysteresis resolved) and
+      the cycle at the fold's upper end is at most CONTINUOUS_AMPLITUDE (it grows from small amplitude,
+      not a jump onto a large cycle);
+    * "undetermined": no hysteresis resolved but the amplitude jumps to a large cycle, the small kick
+      loses stability below the large branch's fold by more than tol, or only the small kick finds a
+      cycle."""
+    st = fold["status"]
+    k = 1.0 / KMH
+    if st == "no limit cycle":
+        if onset is None:
+            return "no limit cycle", "neither branch holds a cycle in the speed range", 0.0
+        return "undetermined", "only the small kick finds a cycle (the large kick decays at every speed)", 0.0
+    if onset is None:
+        why = f"the large cycle survives down to {fold['hi'] * k:.1f} km/h, the small kick decays everywhere"
+        return "subcritical", why, max(speed_max - fold["hi"], 0.0)
+    o_lo, o_hi = onset
+    grows = f"the small kick grows from {o_lo * k:.1f}-{o_hi * k:.1f} km/h"
+    if st == "cycle down to the lowest speed":
+        if o_lo >= speed_min:
+            return "subcritical", f"the large cycle survives the lowest speed, {grows}", o_lo - speed_min
+        return "undetermined", "the fold and the loss of stability both lie at or below the lowest speed", 0.0
+    f_lo, f_hi = fold["lo"], fold["hi"]
+    dies = f"the large cycle dies at {f_lo * k:.1f}-{f_hi * k:.1f} km/h"
+    hyst = 0.5 * (o_lo + o_hi) - 0.5 * (f_lo + f_hi)
+    if o_lo - f_hi > tol:
+        return "subcritical", f"hysteresis: {dies}, {grows}", hyst
+    if f_lo - o_hi > tol:
+        return "undetermined", f"{grows}, below the fold: {dies}", hyst
+    a = float(fold.get("amplitude", math.inf))
+    agree = f"{dies}, {grows}: they agree within {tol * k:g} km/h"
+    if a <= CONTINUOUS_AMPLITUDE:
+        return "supercritical", f"no hysteresis ({agree}), the cycle appears at {a * 1e3:.2f} mm", hyst
+    big = f"the cycle appears at {a * 1e3:.2f} mm, more than {CONTINUOUS_AMPLITUDE * 1e3:g} mm"
+    return "undetermined", f"no hysteresis resolved ({agree}), but {big}", hyst
+
+
 def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, conicity: float, design="",
-            pair="") -> dict:  # fmt: skip
-    """One row of the critical-speed table: linear critical speed (m/s, +inf when stable in the range) and
-    its status; the fold bracket (``fold_lo``/``fold_hi``: the large branch is stationary at lo and holds a
-    cycle at hi; +inf both when there is no cycle, lo 0 when the cycle survives the lowest speed) and its
-    midpoint ``nonlinear_critical_speed``; the ramps' fold estimate at the slow rate (NaN-free: +inf / 0 as
-    in :func:`ramp_fold`) and its change from the rate twice as fast (-1 unless both ramps passed the fold:
-    ``ramp_status`` "fold passed", "cycle survived a ramp", "no cycle at the ramp start", "no ramp"); the
-    small branch's first unstable speed (+inf if none); the bifurcation type; the large branch's amplitude
-    and status at the top speed; the speeds whose runs did not settle."""
+            pair="", onset=None, ramp_info=None) -> dict:  # fmt: skip
+    """One row of the critical-speed table (every speed in m/s; :func:`critical_speed_table` adds km/h):
+
+    * the linear critical speed on the equivalent cone (the Hopf point of the linearised model on the
+      pair's EN 15302 conicity; +inf when stable in the range), its status, frequency and mode;
+    * the fold of the large branch (``fold_lo``/``fold_hi``: stationary at lo, a cycle at hi; +inf both
+      when there is no cycle, lo 0 when the cycle survives the lowest speed), its midpoint
+      ``nonlinear_critical_speed``, the bracket's width, the change of the midpoint when the bracket was
+      halved once more (``fold_change_on_halving``; -1 without a fold) and the amplitude of the cycle at hi;
+    * the small kick's loss of stability (``small_kick_instability_lo``/``_hi``, bisected like the fold;
+      +inf both when the small kick never grows, lo 0 when it grows at the lowest speed) and its first
+      unstable grid speed ``small_branch_onset``;
+    * the bifurcation type from those two (:func:`bifurcation_type`), its reason and the hysteresis;
+    * the ramps: the estimate at the slowest rate, that rate, its lag below the bisected fold and the
+      change from the rate twice as fast (-1 unless both passed the fold: ``ramp_status``);
+    * the large branch's amplitude and status at the top speed; the speeds whose runs did not settle."""
     big = branches[branches["method"] == "brute_force_large"]
     small = branches[branches["method"] == "brute_force_small"]
     top = big.loc[big["speed_m_per_s"].idxmax()] if len(big) else None
-    unstable_small = small[~((small["status"] == "ok") & small["settled"]
-                             & (small["amplitude_m"] < s.stationary_amplitude))]  # fmt: skip
-    onset = float(unstable_small["speed_m_per_s"].min()) if len(unstable_small) else math.inf
-    ramp = branches[branches["method"] == "ramp"]
-    rf = {}
-    for rate, g in ramp.groupby("ramp_rate_m_per_s2"):
-        rf[float(rate)] = ramp_fold(g.sort_values("speed_m_per_s", ascending=False), s.stationary_amplitude)
-    ramp_status = "no ramp"
-    ramp_fold_v, ramp_change = (math.inf if fold["status"] == "no limit cycle" else 0.0), -1.0
-    if rf:
-        rates = sorted(rf)
-        ramp_fold_v = rf[rates[0]]
-        ests = list(rf.values())
-        if all(0.0 < e < math.inf for e in ests):
-            ramp_status, ramp_change = "fold passed", abs(rf[rates[0]] - rf[rates[-1]])
+    lost = [_lost(r, s) for r in small.to_dict("records")]
+    onset_grid = float(small.loc[lost, "speed_m_per_s"].min()) if any(lost) else math.inf
+    if onset is None and any(lost):
+        rows = small.sort_values("speed_m_per_s").to_dict("records")
+        onset = _onset_bracket(rows, s)
+    ramp_info = ramp_info or {}
+    ests, rates = ramp_info.get("estimates", []), ramp_info.get("rates", [])
+    ramp_status, ramp_change, ramp_lag = "no ramp", -1.0, math.inf
+    ramp_fold_v = math.inf if fold["status"] == "no limit cycle" else 0.0
+    slowest = 0.0
+    if ests:
+        ramp_fold_v, slowest = ests[-1], rates[-1]
+        if 0.0 < ests[-1] < math.inf and len(ests) >= 2 and 0.0 < ests[-2] < math.inf:
+            ramp_status, ramp_change = "fold passed", abs(ests[-1] - ests[-2])
         elif any(e == 0.0 for e in ests):
             ramp_status = "cycle survived a ramp"
-        else:
+        elif all(e == math.inf for e in ests):
             ramp_status = "no cycle at the ramp start"
-    v_lin = float(lin.speed)
-    if fold["status"] == "no limit cycle" and not math.isfinite(onset):
-        kind = "no limit cycle"
-    else:
-        # the lowest speed known to hold a cycle, and how well it is known: the fold's upper end to the
-        # bisected bracket, the small branch's first unstable grid speed to the speed step
-        lowest_cycle, tol = (
-            (fold["hi"], s.fold_bracket) if math.isfinite(fold["hi"]) else (onset, s.speed_step)
-        )
-        kind = "subcritical" if lowest_cycle < v_lin - tol else "supercritical"
+        else:
+            ramp_status = "fold passed"
+        if 0.0 < ests[-1] < math.inf and fold["status"] == "fold":
+            ramp_lag = 0.5 * (fold["lo"] + fold["hi"]) - ests[-1]
+    kind, reason, hyst = bifurcation_type(fold, onset, s.speed_min, s.speed_max, s.fold_bracket)
     nl = 0.5 * (fold["lo"] + fold["hi"]) if fold["status"] == "fold" else fold["hi"]
+    width, change = -1.0, -1.0
+    if fold["status"] == "fold":
+        width = fold["hi"] - fold["lo"]
+        c = fold.get("coarse")
+        change = abs(nl - 0.5 * (c[0] + c[1])) if c is not None else -1.0
     unsettled = branches.loc[
         (branches["method"] != "ramp") & (branches["status"] == "unsettled"), "speed_kmh"
     ]
@@ -524,7 +724,7 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
         "design": design,
         "pair": pair,
         "conicity": float(conicity),
-        "linear_critical_speed_m_per_s": v_lin,
+        "linear_critical_speed_m_per_s": float(lin.speed),
         "linear_status": lin.status,
         "linear_frequency_hz": float(lin.frequency_hz),
         "linear_label": lin.label,
@@ -532,11 +732,20 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
         "fold_lo_m_per_s": float(fold["lo"]),
         "fold_hi_m_per_s": float(fold["hi"]),
         "fold_status": fold["status"],
+        "fold_bracket_width_m_per_s": float(width),
+        "fold_change_on_halving_m_per_s": float(change),
+        "fold_amplitude_m": float(fold.get("amplitude", 0.0)),
+        "small_kick_instability_lo_m_per_s": float(onset[0]) if onset else math.inf,
+        "small_kick_instability_hi_m_per_s": float(onset[1]) if onset else math.inf,
+        "small_branch_onset_m_per_s": onset_grid,
+        "bifurcation_type": kind,
+        "type_reason": reason,
+        "hysteresis_m_per_s": float(hyst),
         "ramp_fold_m_per_s": float(ramp_fold_v),
+        "ramp_rate_m_per_s2": float(slowest),
+        "ramp_lag_m_per_s": float(ramp_lag),
         "ramp_fold_change_m_per_s": float(ramp_change),
         "ramp_status": ramp_status,
-        "small_branch_onset_m_per_s": onset,
-        "bifurcation_type": kind,
         "top_speed_m_per_s": float(top["speed_m_per_s"]) if top is not None else s.speed_max,
         "top_amplitude_m": float(top["amplitude_m"]) if top is not None else 0.0,
         "top_status": str(top["status"]) if top is not None else "none",
@@ -566,22 +775,32 @@ def check_speed_kmh(v_kmh, settings: BifurcationSettings, key="speed [km/h]") ->
 
 
 def run_count(settings: BifurcationSettings) -> int:
-    """Runs a study makes at most (for progress lines): both branches, the fold bisection, two ramps."""
+    """Runs a study makes at most (for progress lines): both branches, the fold bisection and its check
+    halving, the loss-of-stability bisection, the ramps."""
     n = len(settings.speeds)
     bisect = max(0, math.ceil(math.log2(settings.speed_step / settings.fold_bracket - 1e-9)))
-    return 2 * n + bisect + (2 if settings.ramp_rate > 0 else 0)
+    ramps = 2 + MAX_RAMP_HALVINGS if settings.ramp_rate > 0 else 0
+    return 2 * n + 2 * bisect + 1 + ramps
+
+
+MARKED_COLUMNS = ("ramp_fold_change_m_per_s", "fold_bracket_width_m_per_s", "fold_change_on_halving_m_per_s")
 
 
 def critical_speed_table(summaries: pd.DataFrame) -> pd.DataFrame:
     """The critical-speed table from :func:`summary` rows: every ``*_m_per_s`` column also in km/h
-    (``*_kmh``; the -1 "no ramp" marker of ramp_fold_change stays -1), the top amplitude also in mm."""
+    (``*_kmh``; the -1 "none" marker of MARKED_COLUMNS stays -1), the ramp rate in km/h/s, the amplitudes
+    also in mm."""
     out = summaries.copy()
     for c in list(out.columns):
         if c.endswith("_m_per_s"):
             v = out[c].astype(float)
             kmh = v / KMH
-            if c == "ramp_fold_change_m_per_s":
+            if c in MARKED_COLUMNS:
                 kmh = kmh.where(v >= 0, -1.0)
             out[c[: -len("_m_per_s")] + "_kmh"] = kmh
-    out["top_amplitude_mm"] = out["top_amplitude_m"] / MM
+    if "ramp_rate_m_per_s2" in out:
+        out["ramp_rate_kmh_per_s"] = out["ramp_rate_m_per_s2"] / KMH
+    for c in ("top_amplitude_m", "fold_amplitude_m"):
+        if c in out:
+            out[c[:-2] + "_mm"] = out[c] / MM
     return out.sort_values(["pair", "design"]).reset_index(drop=True)
