@@ -230,9 +230,13 @@ simulation:
 # --- stability (paper §5.3.1, Figure 9; bogiesim.stability.bifurcation, docs/physics.md) -----------------
 # Nonlinear critical speed per design and pair on ideal straight track: brute-force speed steps from a small
 # and a large kick (the large branch continued downward from the settled cycle), the fold bisected to
-# fold_bracket_kmh, and a slow ramp down through it at ramp_rate_kmh_per_s and at half of it. A run goes in
-# blocks of settle_block_s until two settle_window_s windows agree (5 %), at most settle_max_s. The linear
-# (Hopf) critical speed is the linearised model's on the pair's equivalent conicity at conicity_amplitude_mm.
+# fold_bracket_kmh (and halved once more as the check), the small kick's loss of stability bisected alike, and
+# a slow ramp down through the fold at ramp_rate_kmh_per_s and at half of it, halved again (up to 4 times)
+# while it lags the fold by more than 2 km/h. A run goes in blocks of settle_block_s until two
+# settle_window_s windows agree (5 %), at most settle_max_s. The linear (Hopf) critical speed is the
+# linearised model's on the equivalent cone of the pair's conicity at conicity_amplitude_mm. Periodic
+# orbits by shooting from the brute-force cycles: at most periodic_max_points per continued branch and
+# periodic_max_wall_s per (design, pair) job, RK4 step periodic_step_ms.
 stability:
   pairs: [NW-MR, NW-SR, WW-SR]
   speed_min_kmh: 100.0
@@ -249,6 +253,9 @@ stability:
   fold_bracket_kmh: 2.0
   stationary_amplitude_mm: 0.05
   conicity_amplitude_mm: 3.0
+  periodic_max_points: 20
+  periodic_max_wall_s: 45.0
+  periodic_step_ms: 2.0
 
 # --- the paper's Table 3 representative designs (paper units) --------------------------------------------
 reference_designs:

@@ -47,3 +47,5 @@ stability:
   ramp_rate_kmh_per_s: 20.0
   ramp_margin_kmh: 60.0
   fold_bracket_kmh: 50.0
+  periodic_max_points: 2
+  periodic_max_wall_s: 10.0

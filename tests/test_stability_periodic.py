@@ -171,3 +171,98 @@ def test_vehicle_limit_cycle_by_shooting():
     # the workflow's entry at a top speed without a limit cycle (80 m/s: the large kick decays)
     none = branch_for_design(p, wr, (60.0, 80.0), settle_duration=12.0)
     assert none.empty and "no oscillation" in none.attrs["reason"]
+
+
+def test_periodic_settings_and_bad_input():
+    """The workflow's shooting budget from the config (schema defaults, SI) and clear errors for bad keys."""
+    from bogiesim.stability.periodic import PeriodicSettings, periodic_settings_from_config
+
+    s = periodic_settings_from_config({"stability": {"periodic_max_points": 3, "speed_max_kmh": 600.0}})
+    assert s.max_points == 3 and s.max_wall_s == pytest.approx(45.0) and s.h_max == pytest.approx(2e-3)
+    assert s.speed_max == pytest.approx(600 / 3.6) and s.min_amplitude == pytest.approx(5e-5)
+    with pytest.raises(ConfigError, match=r"stability\.periodic_max_points = 2\.5: a whole number"):
+        PeriodicSettings(max_points=2.5)
+    with pytest.raises(ConfigError, match=r"periodic_max_points = -1"):
+        PeriodicSettings(max_points=-1)
+    with pytest.raises(ConfigError, match=r"stability\.periodic_max_wall_s \[s\] = 0"):
+        PeriodicSettings(max_wall_s=0.0)
+    with pytest.raises(ConfigError, match=r"stability\.periodic_step_ms \[s\]"):
+        PeriodicSettings(h_max=6e-3)
+    with pytest.raises(ConfigError, match="periodic_max_points"):
+        periodic_settings_from_config({"stability": {"periodic_max_points": "many"}})
+
+
+def test_shooting_summary_columns():
+    """The critical-speed table's shooting columns from a periodic job's table and branch records."""
+    from bogiesim.stability.periodic import shooting_summary
+
+    orbits = pd.DataFrame({"speed_m_per_s": [70.0, 65.0, 63.0, 64.0, 66.0], "converged": [True] * 4 + [False],
+                           "stable": [True, True, False, False, False],
+                           "stability_resolved": [True, False, True, True, False]})  # fmt: skip
+    info = [
+        {"start": "large", "direction": "down", "speed_start_m_per_s": 70.0, "status": "failed",
+         "end": "Newton failed", "reason": "residual stagnates", "n_points": 5, "n_converged": 4,
+         "n_unstable": 2, "fold": 63.1},
+        {"start": "small", "direction": "down", "speed_start_m_per_s": 80.0, "status": "start failed",
+         "end": "start orbit", "reason": "did not converge", "n_points": 0, "n_converged": 0, "n_unstable": 0,
+         "fold": None},
+    ]  # fmt: skip
+    out = shooting_summary(orbits, info)
+    assert (out["shooting_converged"], out["shooting_unstable"], out["shooting_stable"],
+            out["shooting_unresolved"]) == (4, 2, 1, 1)  # fmt: skip
+    assert out["shooting_fold_m_per_s"] == 63.1 and out["shooting_lowest_m_per_s"] == 63.0
+    status = out["shooting_status"]
+    assert "large down from 252.0 km/h: 4/5 converged, ended: Newton failed, residual stagnates" in status
+    assert "small down from 288.0 km/h: start failed (start orbit: did not converge)" in status
+    empty = shooting_summary(pd.DataFrame(), [])
+    assert empty["shooting_fold_m_per_s"] == math.inf
+    assert empty["shooting_status"].startswith("no brute-force")
+
+
+@pytest.mark.slow
+def test_free_spin_vehicle_cycle_by_shooting():
+    """The free wheelset spin (the default): design D on WW-SR at 360 km/h, where the small kick settles on a
+    0.7 mm tread-contact limit cycle (the sweep's small branch, 0.699 mm). Shooting from the run's end state
+    converges (scaled residual <= TOL) and agrees with the brute-force run at the same 2 ms step within 2 %
+    in amplitude and period; the largest non-trivial multiplier is below 1 (stable, as the run). The
+    workflow's job on the same start: a branch down toward the loss of stability and one up, each within
+    its point budget, every row with its verdict and converged/reason, the start orbit first."""
+    from conftest import ROOT, crossing_period
+
+    from bogiesim.config import load_config
+    from bogiesim.problem import DESIGN
+    from bogiesim.scenarios import reference_designs
+    from bogiesim.scenarios.build import pair_from_config
+    from bogiesim.stability import _vehicle
+    from bogiesim.stability.bifurcation import kick_state, settled_amplitude
+    from bogiesim.stability.periodic import JOB_COLUMNS, PeriodicSettings, periodic_branch, periodic_job
+    from bogiesim.vehicle.params import SPIN_FREE, VehicleParams
+
+    cfg = load_config(ROOT / "config" / "config.yaml")
+    p = VehicleParams.from_config(cfg["vehicle"]).with_design(DESIGN.named(reference_designs(cfg)["D"]))
+    assert p.wheelset_spin == SPIN_FREE
+    wr = _vehicle.table_arrays(pair_from_config(cfg, "WW-SR").table(), p, "WW-SR")
+    v = 100.0  # 360 km/h
+    run = _vehicle.simulate(p, v, wr, _vehicle.track_input(), 30.0, h=2e-3, out_dt=2e-3, x0=kick_state(5e-4),
+                            channels=["y_ws0"])  # fmt: skip
+    assert run.status == "ok"
+    t, y = run.channel("t"), run.channel("y_ws0")
+    brute = settled_amplitude(t, y, 4.0)
+    assert brute["settled"] and 0.5e-3 < brute["amplitude_m"] < 1e-3
+    b = periodic_branch(p, wr, run.x_end, v, (90.0, 101.0), h_max=2e-3, max_points=1)
+    first = b.iloc[0]
+    assert first["converged"] and first["residual"] <= 1e-7
+    assert first["amplitude_m"] == pytest.approx(brute["amplitude_m"], rel=0.02)
+    assert first["period_s"] == pytest.approx(crossing_period(t[t > 20], y[t > 20]), rel=0.02)
+    assert first["floquet_max_abs"] < 1.0 and first["stable"]
+    starts = {"small": {"speed_m_per_s": v, "amplitude_m": brute["amplitude_m"], "x": list(run.x_end)}}
+    rows, info = periodic_job(p, wr, starts, PeriodicSettings(max_points=3, max_wall_s=120.0), "D", "WW-SR")
+    assert list(rows.columns) == list(JOB_COLUMNS) and [r["direction"] for r in info] == ["down", "up"]
+    assert all(r["status"] in ("converged", "failed") and r["n_points"] <= 3 for r in info), info
+    down = rows[rows["direction"] == "down"]
+    assert down["speed_m_per_s"].iloc[0] == pytest.approx(v) and down["converged"].iloc[0]
+    assert (down["speed_m_per_s"].iloc[1:] < v).all()
+    assert (rows[rows["direction"] == "up"]["speed_m_per_s"] > v).all()
+    assert not rows[["amplitude_m", "period_s", "speed_m_per_s"]].isna().any().any()
+    none, info = periodic_job(p, wr, {}, PeriodicSettings(), "D", "WW-SR")
+    assert none.empty and info == []

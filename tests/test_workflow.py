@@ -89,19 +89,24 @@ def test_dry_run_stability_designs(tmp_path):
 
 
 def test_dry_run_includes_the_stability_targets(tmp_path):
-    """rule all builds one bifurcation job per (design, stability pair): Table 3's four and the front's four
-    representatives on three pairs; the critical-speed table and Figure 9; a changed stability setting
-    reruns those, nothing upstream of them."""
+    """rule all builds one bifurcation and one periodic-orbit job per (design, stability pair): Table 3's four
+    and the front's four representatives on three pairs; the critical-speed table and Figure 9; a changed
+    stability setting reruns those, nothing upstream of them; a bad shooting budget is refused before any
+    job."""
     res = run(snakemake_args(quick_config(tmp_path), "-n", "-c2", "all"))
     jobs = _job_counts(res.stdout + res.stderr)
     assert jobs.get("bifurcation") == 24 and jobs.get("critical_speeds") == 1 and jobs.get("figure_9") == 1
+    assert jobs.get("periodic") == 24
     cfg = quick_config(tmp_path, stability={"pairs": ["NW-SR"], "speed_step_kmh": 100.0})
     res = run(snakemake_args(cfg, "-n", "-c2", str(tmp_path / "results" / "figures" / "figure_9.png")))
     jobs = _job_counts(res.stdout + res.stderr)
-    assert jobs.get("bifurcation") == 8 and "root_locus" not in jobs, res.stdout
+    assert jobs.get("bifurcation") == 8 and jobs.get("periodic") == 8 and "root_locus" not in jobs, res.stdout
     bad = quick_config(tmp_path, stability={"pairs": ["XX-SR"]})
     res = run(snakemake_args(bad, "-n", "-c1"), check=False)
     assert res.returncode != 0 and "stability.pairs[0] = 'XX-SR'" in res.stdout + res.stderr
+    bad = quick_config(tmp_path, stability={"periodic_max_points": -3})
+    res = run(snakemake_args(bad, "-n", "-c1"), check=False)
+    assert res.returncode != 0 and "stability.periodic_max_points" in res.stdout + res.stderr
 
 
 def test_bad_config_is_refused_before_any_job(tmp_path):
@@ -130,7 +135,10 @@ def test_real_run_then_only_dependants_rerun(tmp_path):
     crit, _ = read_table_(results / "stability" / "critical_speeds.parquet")
     assert len(crit) == 24 and not crit[["linear_critical_speed_kmh", "nonlinear_critical_speed_kmh",
                                            "top_amplitude_mm"]].isna().any().any()  # fmt: skip
-    assert set(crit["bifurcation_type"]) <= {"subcritical", "supercritical", "no limit cycle"}
+    assert set(crit["bifurcation_type"]) <= {"subcritical", "supercritical", "no limit cycle", "undetermined"}
+    assert crit["type_reason"].str.len().min() > 0 and crit["shooting_status"].str.len().min() > 0
+    periodic = list((results / "stability").glob("periodic_*.parquet"))
+    assert len(periodic) == 24
     assert not (results / ".state" / "stability").exists() or not any(
         (results / ".state" / "stability").rglob("*.pkl")
     )
@@ -145,6 +153,12 @@ def test_real_run_then_only_dependants_rerun(tmp_path):
     # nothing to do on a second run
     res = run(snakemake_args(cfg, "-n", "-c2"))
     assert "Nothing to be done" in res.stdout + res.stderr
+    # a changed shooting budget reruns the periodic jobs, the critical-speed table and Figure 9 only
+    cfg7 = quick_config(tmp_path, stability={"periodic_max_points": 1})
+    res = run(snakemake_args(cfg7, "-n", "-c2", "--rerun-triggers", "params", "mtime"))
+    jobs = _job_counts(res.stdout + res.stderr)
+    assert jobs.get("periodic") == 24, jobs
+    assert set(jobs) == {"periodic", "critical_speeds", "figure_9", "all"}, jobs
     # change one profile parameter: only what depends on WW reruns
     full = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     ww = full["profiles"]["WW"]

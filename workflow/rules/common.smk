@@ -257,6 +257,9 @@ def figure_10_inputs(wildcards):
 
 CODE_BIFURCATION = code_hash(["bogiesim.stability.bifurcation"])
 CODE_BIFURCATION_PLOTS = code_hash(["bogiesim.plots.bifurcation"])
+CODE_PERIODIC = code_hash(["bogiesim.stability.periodic", "bogiesim.stability.designs"])
+# the stability: keys of the shooting (bogiesim.stability.periodic); the bifurcation jobs do not read them
+PERIODIC_KEYS = ("periodic_max_points", "periodic_max_wall_s", "periodic_step_ms")
 
 
 def stability_config():
@@ -267,8 +270,20 @@ def stability_config():
 
 
 def stability_job_config():
-    """What one bifurcation job depends on: the stability: section without its list of pairs (sorted)."""
-    return {k: v for k, v in sorted(stability_config().items()) if k != "pairs"}
+    """What one bifurcation job depends on: the stability: section without its list of pairs and the
+    shooting's keys (sorted)."""
+    return {
+        k: v
+        for k, v in sorted(stability_config().items())
+        if k != "pairs" and k not in PERIODIC_KEYS
+    }
+
+
+def periodic_job_config():
+    """What one periodic job depends on besides its bifurcation table: the shooting's keys, the speed
+    range and the stationary amplitude (sorted)."""
+    keep = (*PERIODIC_KEYS, "speed_min_kmh", "speed_max_kmh", "stationary_amplitude_mm")
+    return {k: v for k, v in sorted(stability_config().items()) if k in keep}
 
 
 def stability_pairs():
@@ -278,6 +293,14 @@ def stability_pairs():
 def bifurcation_tables():
     return [
         res("stability", f"bifurcation_{d}_{p}.parquet")
+        for p in stability_pairs()
+        for d in stability_designs()
+    ]
+
+
+def periodic_tables():
+    return [
+        res("stability", f"periodic_{d}_{p}.parquet")
         for p in stability_pairs()
         for d in stability_designs()
     ]

@@ -162,9 +162,35 @@ rule bifurcation:
         "../scripts/bifurcation.py"
 
 
+# Periodic orbits by shooting (issue 11, part 4): one job per (design, pair), started from the brute-force
+# cycles in the bifurcation table's metadata, within the stability: periodic_* budget; a changed budget
+# reruns these jobs, the table and Figure 9 only.
+rule periodic:
+    input:
+        unpack(stability_design_input),
+        branches=res("stability", "bifurcation_{design}_{pair}.parquet"),
+        table=res("profiles", "contact_{pair}.parquet"),
+    output:
+        res("stability", "periodic_{design}_{pair}.parquet"),
+    log:
+        res("logs", "periodic_{design}_{pair}.log"),
+    benchmark:
+        res("benchmarks", "periodic_{design}_{pair}.tsv")
+    conda:
+        "../envs/bogiesim.yaml"
+    params:
+        vehicle=lambda wc: dict(sorted(config.get("vehicle", {}).items())),
+        design=stability_design_params,
+        stability=periodic_job_config(),
+        code=CODE_PERIODIC,
+    script:
+        "../scripts/periodic.py"
+
+
 rule critical_speeds:
     input:
-        bifurcation_tables(),
+        branches=bifurcation_tables(),
+        periodic=periodic_tables(),
     output:
         res("stability", "critical_speeds.parquet"),
     log:
@@ -172,7 +198,7 @@ rule critical_speeds:
     conda:
         "../envs/bogiesim.yaml"
     params:
-        code=CODE_BIFURCATION,
+        code=[CODE_BIFURCATION, CODE_PERIODIC],
     script:
         "../scripts/critical_speeds.py"
 
@@ -180,6 +206,7 @@ rule critical_speeds:
 rule figure_9:
     input:
         branches=bifurcation_tables(),
+        periodic=periodic_tables(),
         critical=res("stability", "critical_speeds.parquet"),
     output:
         png=report(

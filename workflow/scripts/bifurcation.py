@@ -1,6 +1,8 @@
 """Bifurcation branches and critical speeds of one design on one pair (bogiesim.stability.bifurcation):
-both brute-force branches, the fold bisection and the ramps; every finished run kept in a
-bogiesim.state.Checkpoint under <results>/.state/stability/ (a killed job resumes); progress in the log."""
+both brute-force branches, the fold and loss-of-stability bisections and the ramps; every finished run kept
+in a bogiesim.state.Checkpoint under <results>/.state/stability/ (a killed job resumes); progress in the
+log. The artefact's metadata carries the summary and the brute-force cycles (full end states) the periodic
+job starts its shooting from."""
 
 import json
 from pathlib import Path
@@ -37,6 +39,8 @@ ckpt = Checkpoint(out.parent.parent / ".state" / "stability" / f"{design}_{pair}
 progress = Progress(run_count(settings), desc=f"bifurcation {design} {pair}", unit="run", every_s=20.0,
                     logger=log)  # fmt: skip
 branches, summary = bifurcation(params, wr, settings, lam, design, pair, checkpoint=ckpt, progress=progress)
-write_table(branches, out, {"summary": json.dumps(summary), "design": design, "pair": pair})
+starts = branches.attrs.get("cycle_starts", {})
+meta = {"summary": json.dumps(summary), "design": design, "pair": pair, "cycle_starts": json.dumps(starts)}
+write_table(branches, out, meta)
 ckpt.clear()
 log.info("%s %s: conicity %.4f, %s", design, pair, lam, json.dumps(summary))

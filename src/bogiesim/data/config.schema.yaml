@@ -296,6 +296,11 @@ properties:
       fold_bracket_kmh: {type: number, exclusiveMinimum: 0, maximum: 400, default: 2.0}
       stationary_amplitude_mm: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05}
       conicity_amplitude_mm: {type: number, minimum: 0.5, maximum: 10, default: 3.0}   # EN 15302, linear model
+      # periodic orbits by shooting from the brute-force cycles (bogiesim.stability.periodic.periodic_job):
+      # orbits per continued branch (0: no shooting), wall-time cap per (design, pair) job, RK4 step
+      periodic_max_points: {type: integer, minimum: 0, maximum: 500, default: 20}
+      periodic_max_wall_s: {type: number, exclusiveMinimum: 0, maximum: 3600, default: 45.0}
+      periodic_step_ms: {type: number, exclusiveMinimum: 0, maximum: 5, default: 2.0}
   indices:
     # definitions of the objective indices (bogiesim.indices): CSI's band width and coverage
     type: object

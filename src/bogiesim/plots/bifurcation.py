@@ -6,8 +6,12 @@ Per design (one colour): the stationary solution (settled points below the stati
 at zero; stable limit cycles as markers joined by lines, filled circles from the small kick, open squares
 from the large kick continued downward in speed; the slow ramp (its slowest rate) as a thin line; points
 that did not settle as crosses, runs that derailed, left the contact table or diverged as triangles at
-their largest |y|; and, where a table has them, unstable periodic orbits (method "shooting", stable False)
-as a dashed line. The fold bracket of the critical-speed table, when given, is shaded.
+their largest |y|; and the periodic orbits found by shooting (bogiesim.stability.periodic: rows of the
+periodic table, or rows of method "shooting" in the branch table) along each continued branch: a thin
+solid line where the Floquet verdict is resolved and stable, dashed where it is resolved and unstable (the
+unstable periodic branch), dotted where the orbit converged but its multipliers are not resolved (the
+non-smooth contact). Where Newton did not converge there is no line: the fold bracket of the
+critical-speed table, when given, is shaded, and the table says why.
 """
 
 from __future__ import annotations
@@ -56,10 +60,43 @@ def _panel(ax, d, colour, label, stationary_amplitude):
         ax.plot(sh["speed_kmh"], sh["amplitude_m"] * 1e3, "--", color=colour, lw=1.0)
 
 
-def figure_9(branches, pairs=None, designs=None, critical=None, stationary_amplitude: float = 5e-5):
+SHOOTING_STYLES = {"stable": ("-", 1.0), "unstable": ("--", 1.2), "unresolved": (":", 1.0)}
+
+
+def _shooting_category(r) -> str:
+    if not bool(r["stability_resolved"]):
+        return "unresolved"
+    return "stable" if bool(r["stable"]) else "unstable"
+
+
+def _periodic(ax, p, colour):
+    """The converged orbits of each continued branch (start, direction) in continuation order, one line per
+    run of equal verdict (each run joined to the next by its first point)."""
+    keys = ["start", "direction"] if {"start", "direction"} <= set(p.columns) else []
+    groups = p.groupby(keys, sort=False) if keys else [((), p)]
+    for _, g in groups:
+        g = g[g["converged"].astype(bool)]
+        if g.empty:
+            continue
+        cats = [_shooting_category(r) for r in g.to_dict("records")]
+        v, a = g["speed_kmh"].to_numpy(), g["amplitude_m"].to_numpy() * 1e3
+        i = 0
+        while i < len(cats):
+            j = i
+            while j + 1 < len(cats) and cats[j + 1] == cats[i]:
+                j += 1
+            ls, lw = SHOOTING_STYLES[cats[i]]
+            end = min(j + 2, len(cats))
+            ax.plot(v[i:end], a[i:end], ls=ls, lw=lw, color=colour, alpha=0.9)
+            i = j + 1
+
+
+def figure_9(branches, pairs=None, designs=None, critical=None, stationary_amplitude: float = 5e-5,
+             periodic=None):  # fmt: skip
     """Bifurcation diagrams (module docstring) of ``pairs`` (default: every pair in the table, in order)
     and ``designs`` (default all) from a branch table; ``critical``: the critical-speed table (its fold
-    brackets are shaded). ConfigError for a pair without rows: no empty panel."""
+    brackets are shaded); ``periodic``: the periodic-orbit table (bogiesim.stability.periodic.JOB_COLUMNS,
+    every design and pair) or None. ConfigError for a pair without rows: no empty panel."""
     pairs = list(dict.fromkeys(branches["pair"])) if pairs is None else list(pairs)
     designs = list(dict.fromkeys(branches["design"])) if designs is None else list(designs)
     if not pairs or not designs:
@@ -76,6 +113,8 @@ def figure_9(branches, pairs=None, designs=None, critical=None, stationary_ampli
                 raise ConfigError(f"figure 9: no branch rows for design {design!r} on pair {pair!r}")
             colour = colours[j % len(colours)]
             _panel(ax, d, colour, design, stationary_amplitude)
+            if periodic is not None and len(periodic):
+                _periodic(ax, periodic[(periodic["pair"] == pair) & (periodic["design"] == design)], colour)
             if critical is not None:
                 c = critical[(critical["pair"] == pair) & (critical["design"] == design)]
                 for r in c.itertuples():
@@ -107,8 +146,15 @@ def figure_9(branches, pairs=None, designs=None, critical=None, stationary_ampli
         Line2D([], [], color="k", marker="x", ls="none", label="unsettled"),
         Line2D([], [], color="k", marker="^", ls="none", label="derailed / left table"),
     ]
-    if (branches["method"] == "shooting").any():
-        handles.append(Line2D([], [], color="k", ls="--", lw=1.0, label="unstable periodic (shooting)"))
+    shooting = (branches["method"] == "shooting").any()
+    if periodic is not None and len(periodic) and periodic["converged"].astype(bool).any():
+        shooting = True
+        handles += [
+            Line2D([], [], color="k", ls="-", lw=1.0, label="stable periodic (shooting)"),
+            Line2D([], [], color="k", ls=":", lw=1.0, label="periodic, stability unresolved (shooting)"),
+        ]
+    if shooting:
+        handles.append(Line2D([], [], color="k", ls="--", lw=1.2, label="unstable periodic (shooting)"))
     axes[0][0].legend(handles=handles, fontsize=6, loc="upper left")
     fig.tight_layout()
     return fig

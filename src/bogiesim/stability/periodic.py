@@ -35,14 +35,22 @@ Floquet multipliers: the eigenvalues of M at the converged orbit. One of them is
 eigenvector is most nearly parallel to f(x0) = ∂Φ/∂T, not the one nearest 1, which can be a slowly
 decaying mode); with a fixed-step integrator it is 1 only up to
 the integrator's and the differences' errors, so |μ_trivial - 1| is the accuracy check of each point (and
-a solution without a multiplier within TRIVIAL_TOL of 1 is not an orbit but an equilibrium, which solves
-G = 0 for any T: marked not converged). The
+a solution whose flow direction ∂Φ/∂T vanishes is not an orbit but an equilibrium, which solves G = 0 for
+any T: marked not converged; an orbit without a multiplier within TRIVIAL_TOL of 1 is kept, its reason
+saying that its monodromy matrix is unreliable, and its stability is unresolved). The
 orbit is stable (orbitally, asymptotically) when every other multiplier has |μ| < 1 (Kuznetsov 2004, §1.5).
 Where the flow is not smooth (flange contact, contact-point jumps) the differences no longer estimate a
 derivative and the multipliers depend on the step: the monodromy matrix is computed a second time with a
 step CHECK_EPS_FACTOR times larger, and the verdict counts as resolved (``stability_resolved``) only when
 the largest non-trivial |μ| agrees within RESOLVED_SPREAD, the trivial multiplier is within
 RESOLVED_TRIVIAL of 1 and |μ| - 1 exceeds both errors (the second matrix costs another 2 (n + 2) flows).
+
+Start (vehicle, :func:`section_start`): a settled brute-force state is integrated to a maximum of the
+leading wheelset's lateral displacement and then put exactly on the section by one RK4 step of bisected
+length (:func:`_onto_section`), so that Newton starts from a point of the orbit and needs no phase shift:
+on the non-smooth flow of the real contact tables a finite-difference Jacobian cannot even carry out that
+shift (started a step off the section, Newton stagnated at 1e-3-1e-1 on most cycles, flange cycles
+included; from the section it converges on many of them).
 
 Continuation: pseudo-arclength (Keller; Seydel 2010, §4.5) in the scaled unknowns ξ = (x0 / s, T / T_s,
 p / p_s): predictor ξ + ds t along the unit tangent t (the null vector of the (n + 1) x (n + 2) Jacobian
@@ -51,7 +59,12 @@ t · (ξ - ξ_pred) = 0, so the branch turns around a fold (where ∂p/∂ξ cha
 system. Step ds grows by STEP_GROW after an easy step and halves after a failed one, or after one whose
 corrector moved farther than MAX_CORRECTION ds from its predictor or whose tangent turned by more than
 arccos(MIN_TANGENT_COS) (so that a step cannot jump across the fold onto the other branch), down to
-``ds_min``.
+``ds_min``. A ``deadline`` (wall clock) ends a branch before its next corrector.
+
+The workflow's job (:func:`periodic_job`, :class:`PeriodicSettings`): from the brute-force cycles of one
+design on one pair (bogiesim.stability.bifurcation.cycle_starts) a branch toward lower and one toward
+higher speed, with a point budget per branch and a wall-time cap per job, every point's Floquet verdict and
+a converged/reason column.
 """
 
 from __future__ import annotations
@@ -77,7 +90,9 @@ CHECK_EPS_FACTOR = 10.0  # the monodromy matrix is computed again with this time
 RESOLVED_TRIVIAL = 0.1  # a stability verdict counts as resolved when |mu_trivial - 1| <= this, ...
 RESOLVED_SPREAD = 0.05  # ... the largest |mu| moves by at most this between the two steps, and |mu| - 1
 #                         is farther from 0 than both
-TRIVIAL_TOL = 0.2  # |mu_trivial - 1| above this: not an orbit (an equilibrium solves G too), not converged
+TRIVIAL_TOL = 0.2  # |mu_trivial - 1| above this: the monodromy matrix is unreliable (reason says so)
+EQUILIBRIUM_FLOW = 1e-3  # a solution whose scaled flow direction dPhi/dT T_s / s is below this everywhere is
+#                          an equilibrium (it solves G = 0 for any T), not an orbit: not converged
 MAX_CORRECTION = 0.5  # a corrector that moves farther than this times the step from its predictor ...
 MIN_TANGENT_COS = 0.95  # ... or a tangent that turns by more than ~18 degrees: the step is halved
 
@@ -164,6 +179,7 @@ class Shooting:
         self.tol = float(tol)
         self.max_iter = int(max_iter)
         self.n_flows = 0  # flows integrated so far (cost accounting)
+        self.end = ""  # why the last continuation ended (:meth:`continuation`)
 
     # ---- the scaled system
     def steps(self, T: float) -> int:
@@ -298,11 +314,16 @@ class Shooting:
             pass  # floquet_spread stays inf: the verdict is not resolved
         finally:
             self.eps = eps
-        if o.trivial_multiplier_error > TRIVIAL_TOL:
+        if float(np.max(np.abs(J[: self.n, self.n]))) < EQUILIBRIUM_FLOW:
             o.converged = False
             o.reason = (
                 f"no trivial multiplier (|mu - 1| >= {o.trivial_multiplier_error:.3g}): collapsed onto an "
-                "equilibrium, or the flow is too inaccurate"
+                "equilibrium (the flow does not move the solution)"
+            )
+        elif o.trivial_multiplier_error > TRIVIAL_TOL:
+            o.reason = (
+                f"no trivial multiplier (|mu - 1| >= {o.trivial_multiplier_error:.3g}): an orbit whose "
+                "monodromy matrix is unreliable (non-smooth flow), stability unresolved"
             )
         return o
 
@@ -340,19 +361,27 @@ class Shooting:
         return xi[: self.n] * self.s, xi[self.n] * self.Ts, xi[self.n + 1] * self.ps
 
     def continuation(self, start: Orbit, p_range, ds: float = 2.0, ds_min: float = 0.05, ds_max: float = 10.0,
-                     max_points: int = 60, stop=None, direction=None, progress=None):  # fmt: skip
+                     max_points: int = 60, stop=None, direction=None, progress=None,
+                     deadline=None):  # fmt: skip
         """Pseudo-arclength continuation from the converged orbit ``start`` (module docstring), first
         toward decreasing p (or along ``direction``, a tangent), until p leaves ``p_range`` (that orbit is
         not kept), ``stop(orbit)`` is true, ``max_points`` orbits are found, or the step falls below
         ``ds_min`` (the last failed corrector is then returned as a point with converged False).
-        ``progress(i, orbit, ds)`` is called after each point. Returns the list of orbits, ``start`` first."""
+        ``progress(i, orbit, ds)`` is called after each point; ``deadline`` (a time.perf_counter() value)
+        ends the branch before the next corrector once passed. Returns the list of orbits, ``start`` first;
+        ``self.end`` says why the branch ended ("point budget", "speed range", "stop", "Newton failed",
+        "wall-time cap")."""
         if not start.converged:
             raise ConfigError(f"continuation needs a converged start orbit ({start.reason})")
         lo, hi = p_range
         pts = [start]
         t = self.tangent(start, direction)
         J = start.jac
+        self.end = "point budget"
         while len(pts) < max_points:
+            if deadline is not None and time.perf_counter() > deadline:
+                self.end = "wall-time cap"
+                break
             cur = pts[-1]
             xi0 = self.xi(cur)
             xi_pred = xi0 + ds * t
@@ -369,6 +398,7 @@ class Shooting:
                     o = Orbit(res[0], res[1], res[2], False, it, res[5], reason=res[6], n_steps=nst)
                 failed = o
                 pts.append(failed)
+                self.end = "Newton failed"
                 if progress:
                     progress(len(pts) - 1, failed, ds)
                 break
@@ -380,6 +410,7 @@ class Shooting:
                 ds /= 2
                 continue
             if not (lo <= o.param <= hi):
+                self.end = "speed range"
                 break
             t = t_new
             J = o.jac
@@ -389,6 +420,7 @@ class Shooting:
             if it <= EASY_ITERATIONS:
                 ds = min(ds * STEP_GROW, ds_max)
             if stop is not None and stop(o):
+                self.end = "stop"
                 break
         return pts
 
@@ -516,19 +548,44 @@ def section_start(flow: VehicleFlow, x_settled, speed: float, h_max: float,
         raise ConfigError(f"settled state at {speed:g} m/s: fewer than three cycles in {duration:g} s")
     T0 = float(np.mean(np.diff(tb[-4:])))
     i0 = int(pk[big][np.searchsorted(tb, 0.5 * T0)])
-    x0 = flow.run(np.asarray(x_settled, float), i0 * h_max, speed, max(i0, 1)).x_end if i0 > 0 else x_settled
-    return np.asarray(x0, float), T0
+    i0 = max(i0 - 1, 1)
+    x_before = flow.run(np.asarray(x_settled, float), i0 * h_max, speed, i0).x_end
+    return _onto_section(flow, np.asarray(x_before, float), speed, 2 * h_max), T0
+
+
+def _onto_section(flow: VehicleFlow, x, speed: float, span: float) -> np.ndarray:
+    """The state on the section (wheelset-0 lateral velocity zero, falling through it: a maximum) reached
+    from ``x`` by one RK4 step of length tau in (0, span], tau by bisection on the sign of the velocity
+    (40 halvings); ``x`` itself when the velocity does not change sign within ``span``."""
+    k = _index(PHASE_STATE)
+
+    def vel(tau):
+        return flow(x, tau, speed, 1)[k]
+
+    a, b = 1e-9 * span, span
+    va, vb = vel(a), vel(b)
+    if not (va > 0 >= vb):
+        return x
+    for _ in range(40):
+        m = 0.5 * (a + b)
+        if vel(m) > 0:
+            a = m
+        else:
+            b = m
+    return flow(x, 0.5 * (a + b), speed, 1)
 
 
 def periodic_branch(params, wr, x_cycle, speed_start: float, speed_range, creep_table=None,
                     h_max: float = 2e-3, ds: float = 2.0, max_points: int = 60, min_amplitude: float = 2e-4,
-                    tol: float = TOL, progress=None) -> pd.DataFrame:  # fmt: skip
+                    tol: float = TOL, progress=None, direction: str = "down",
+                    deadline=None) -> pd.DataFrame:  # fmt: skip
     """The periodic branch of vehicle ``params`` on contact ``wr`` (run.WheelRailArrays) on ideal straight
     track, continued in speed from a limit cycle through the full state ``x_cycle`` (N_BODY + N_DAMP, e.g.
-    a settled brute-force run's SimResult.x_end) at ``speed_start`` (m/s): down the stable branch, around
-    the fold, and back up the unstable branch toward the Hopf point, until the speed leaves ``speed_range``
-    (m/s), the amplitude falls below ``min_amplitude`` (m: the orbit is shrinking onto the stationary
-    solution) or ``max_points`` points. RK4 step at most ``h_max`` (s).
+    a settled brute-force run's SimResult.x_end) at ``speed_start`` (m/s), first toward lower speed
+    (``direction`` "down": down the stable branch, around the fold, and back up the unstable branch toward
+    the Hopf point) or higher ("up"), until the speed leaves ``speed_range`` (m/s), the amplitude falls
+    below ``min_amplitude`` (m: the orbit is shrinking onto the stationary solution), ``max_points``
+    points, or ``deadline`` (a time.perf_counter() value) has passed. RK4 step at most ``h_max`` (s).
 
     One row per point: speed_m_per_s, speed_kmh, amplitude_m (wheelset-0 lateral half peak-to-peak over
     the orbit), period_s, frequency_hz, floquet_max_abs (largest non-trivial |μ|),
@@ -537,14 +594,17 @@ def periodic_branch(params, wr, x_cycle, speed_start: float, speed_range, creep_
     (whether ``stable`` can be trusted: module docstring; a figure should draw the stability of resolved
     rows only), iterations, residual (scaled max |G|), reason (why not converged), method "shooting". A
     point where Newton failed is a row with converged False (its amplitude from the last iterate, its
-    multipliers unknown: floquet_max_abs inf) and ends the branch. ``frame.attrs``: n_flows, wall_s.
-    ConfigError when the start is not a limit cycle or the start orbit does not converge (the reason
-    named)."""
+    multipliers unknown: floquet_max_abs inf) and ends the branch. ``frame.attrs``: n_flows, wall_s and
+    ``end``, why the branch ended ("point budget", "speed range", "amplitude below min_amplitude",
+    "Newton failed", "wall-time cap"). ConfigError when the start is not a limit cycle or the start orbit
+    does not converge (the reason named)."""
     lo, hi = (check_range(f"speed range [{i}] (m/s)", v, *_vehicle_speed_bounds()) for i, v in
               enumerate(speed_range))  # fmt: skip
     if not lo < hi:
         raise ConfigError(f"speed range {speed_range} m/s: the lower bound must be below the upper")
     check_range("speed_start (m/s)", speed_start, lo, hi)
+    if direction not in ("down", "up"):
+        raise ConfigError(f"direction = {direction!r}: choose 'down' or 'up'")
     t0 = time.perf_counter()
     flow = VehicleFlow(params, wr, creep_table)
     x0, T0 = section_start(flow, x_cycle, speed_start, h_max)
@@ -567,7 +627,9 @@ def periodic_branch(params, wr, x_cycle, speed_start: float, speed_range, creep_
     def stop(o):
         return amplitude(o) < min_amplitude
 
-    pts = sh.continuation(start, (lo, hi), ds=ds, max_points=max_points, stop=stop, progress=progress)
+    way = None if direction == "down" else np.r_[np.zeros(sh.n + 1), 1.0]
+    pts = sh.continuation(start, (lo, hi), ds=ds, max_points=max_points, stop=stop, progress=progress,
+                          direction=way, deadline=deadline)  # fmt: skip
     rows = []
     for o in pts:
         a = amplitude(o)  # of a failed point: its last iterate's (the run stops where it fails)
@@ -580,7 +642,8 @@ def periodic_branch(params, wr, x_cycle, speed_start: float, speed_range, creep_
                      "iterations": o.iterations, "residual": o.residual,
                      "reason": o.reason, "method": "shooting"})  # fmt: skip
     out = pd.DataFrame(rows, columns=list(BRANCH_COLUMNS))
-    out.attrs.update(n_flows=sh.n_flows, wall_s=time.perf_counter() - t0)
+    end = {"stop": "amplitude below min_amplitude"}.get(sh.end, sh.end)
+    out.attrs.update(n_flows=sh.n_flows, wall_s=time.perf_counter() - t0, end=end)
     return out
 
 
@@ -631,3 +694,176 @@ def _empty(reason: str) -> pd.DataFrame:
     out = pd.DataFrame({c: pd.Series(dtype=object) for c in BRANCH_COLUMNS})
     out.attrs["reason"] = reason
     return out
+
+
+# ---- the workflow's job: the periodic branches of one design on one pair
+
+
+@dataclass(frozen=True)
+class PeriodicSettings:
+    """The workflow's shooting budget (config ``stability:``, keys ``periodic_*``; SI here): at most
+    ``max_points`` orbits per branch (0: no shooting), at most ``max_wall_s`` seconds of wall time per
+    (design, pair) job (checked before each corrector, so a job ends at most one corrector later), the RK4
+    step ``h_max`` (s), ``min_amplitude`` (m: a branch shrinking below it is ending at a Hopf point) and
+    the speed range (m/s) of the continuation."""
+
+    max_points: int = 20
+    max_wall_s: float = 60.0
+    h_max: float = 2e-3
+    min_amplitude: float = 5e-5
+    speed_min: float = 100.0 / 3.6
+    speed_max: float = 900.0 / 3.6
+
+    def __post_init__(self):
+        mp = self.max_points
+        if isinstance(mp, bool) or not isinstance(mp, (int, np.integer)) or not 0 <= mp <= 500:
+            raise ConfigError(
+                f"config: key stability.periodic_max_points = {mp!r}: a whole number of orbits per branch "
+                "from 0 (no shooting) to 500"
+            )
+        check_range("stability.periodic_max_wall_s [s]", self.max_wall_s, 0.0, 3600.0, lo_open=True)
+        check_range("stability.periodic_step_ms [s]", self.h_max, 0.0, 5e-3, lo_open=True)
+        check_range("periodic min_amplitude [m]", self.min_amplitude, 0.0, 1e-3, lo_open=True)
+        lo, hi = _vehicle_speed_bounds()
+        check_range("periodic speed_min [m/s]", self.speed_min, lo, hi)
+        check_range("periodic speed_max [m/s]", self.speed_max, self.speed_min, hi, lo_open=True)
+
+
+def periodic_settings_from_config(cfg: dict) -> PeriodicSettings:
+    """The ``stability:`` section's periodic_* keys (schema-checked, schema defaults filled in), its speed
+    range and stationary amplitude (the branch's min_amplitude) as SI :class:`PeriodicSettings`."""
+    from ..config import deep_merge, schema_defaults, validate_section
+
+    given = cfg.get("stability") or {}
+    validate_section("stability", given)
+    s = deep_merge(schema_defaults("stability"), given)
+    return PeriodicSettings(
+        max_points=s["periodic_max_points"],
+        max_wall_s=float(s["periodic_max_wall_s"]),
+        h_max=float(s["periodic_step_ms"]) * 1e-3,
+        min_amplitude=float(s["stationary_amplitude_mm"]) * 1e-3,
+        speed_min=float(s["speed_min_kmh"]) / 3.6,
+        speed_max=float(s["speed_max_kmh"]) / 3.6,
+    )
+
+
+JOB_COLUMNS = ("design", "pair", "start", "direction", "speed_start_m_per_s", *BRANCH_COLUMNS)
+SAME_CYCLE_RTOL = 0.05  # two starts at one speed whose amplitudes agree this well are one cycle
+
+
+def periodic_job(params, wr, starts: dict, settings: PeriodicSettings, design: str = "", pair: str = "",
+                 creep_table=None, log=None) -> tuple[pd.DataFrame, list]:  # fmt: skip
+    """The workflow's periodic branches of one design on one pair from the brute-force cycles ``starts``
+    (bogiesim.stability.bifurcation.cycle_starts: {"large"|"small": {"speed_m_per_s", "amplitude_m",
+    "x"}}): from each distinct start (the small-kick cycle is skipped when it is the large branch's cycle
+    at the same speed) a branch toward lower speed (to the fold and up the unstable branch, or down to a
+    Hopf point), then from each a branch toward higher speed (to where the cycle turns onto an unstable
+    branch toward a larger one), each at most ``settings.max_points`` orbits, all within
+    ``settings.max_wall_s``.
+
+    Returns (table, info): the table's rows JOB_COLUMNS (start, direction and its speed, then
+    :func:`periodic_branch`'s columns), never NaN; ``info`` one dict per attempted branch: start,
+    direction, speed_start_m_per_s, status ("converged" when every point converged, "failed" when Newton
+    stopped the branch, "start failed", "skipped"), end (why it ended), reason (Newton's, when it failed),
+    n_points, n_converged, n_unstable (converged, resolved and unstable), fold (the branch's turning point
+    in speed, :func:`fold_speed`, or None), wall_s, n_flows."""
+    t0 = time.perf_counter()
+    deadline = t0 + settings.max_wall_s
+    kept = []
+    for kind in ("large", "small"):
+        st = starts.get(kind)
+        if st is None:
+            continue
+        same = [
+            k
+            for k in kept
+            if math.isclose(k[1]["speed_m_per_s"], st["speed_m_per_s"], rel_tol=1e-9)
+            and math.isclose(k[1]["amplitude_m"], st["amplitude_m"], rel_tol=SAME_CYCLE_RTOL)
+        ]
+        if not same:
+            kept.append((kind, st))
+    frames, info, start_failed = [], [], {}
+    for direction in ("down", "up"):
+        for kind, st in kept:
+            v0 = float(st["speed_m_per_s"])
+            rec = {"start": kind, "direction": direction, "speed_start_m_per_s": v0, "status": "skipped",
+                   "end": "", "reason": "", "n_points": 0, "n_converged": 0, "n_unstable": 0, "fold": None,
+                   "wall_s": 0.0, "n_flows": 0}  # fmt: skip
+            info.append(rec)
+            if settings.max_points == 0:
+                rec["end"] = "no shooting (periodic_max_points = 0)"
+                continue
+            if time.perf_counter() > deadline:
+                rec["end"] = "wall-time cap"
+                continue
+            if kind in start_failed:
+                rec.update(status="start failed", end="start orbit", reason=start_failed[kind])
+                continue
+            t1 = time.perf_counter()
+            try:
+                b = periodic_branch(params, wr, np.asarray(st["x"], float), v0,
+                                    (settings.speed_min, settings.speed_max), creep_table=creep_table,
+                                    h_max=settings.h_max, max_points=settings.max_points,
+                                    min_amplitude=settings.min_amplitude, direction=direction,
+                                    deadline=deadline)  # fmt: skip
+            except ConfigError as e:
+                start_failed[kind] = str(e)
+                rec.update(status="start failed", end="start orbit", reason=str(e),
+                           wall_s=time.perf_counter() - t1)  # fmt: skip
+                if log is not None:
+                    log(f"{design} {pair} {kind} {direction} from {v0 * 3.6:.1f} km/h: {e}")
+                continue
+            if direction == "up":
+                b = b.iloc[1:]  # the start orbit is the first row of the "down" branch already
+            conv = b[b["converged"]]
+            failed = b[~b["converged"]]
+            fold = fold_speed(b) if len(b) else {"turned": False}
+            rec.update(status="failed" if len(failed) else "converged", end=b.attrs["end"],
+                       reason=str(failed["reason"].iloc[-1]) if len(failed) else "", n_points=len(b),
+                       n_converged=len(conv),
+                       n_unstable=int((conv["stability_resolved"] & ~conv["stable"].astype(bool)).sum()),
+                       fold=fold["speed_m_per_s"] if fold["turned"] else None,
+                       wall_s=time.perf_counter() - t1, n_flows=int(b.attrs["n_flows"]))  # fmt: skip
+            if len(b):
+                frames.append(b.assign(design=design, pair=pair, start=kind, direction=direction,
+                                       speed_start_m_per_s=v0))  # fmt: skip
+            if log is not None:
+                log(f"{design} {pair} {kind} {direction} from {v0 * 3.6:.1f} km/h: {rec['n_converged']}/"
+                    f"{rec['n_points']} converged, {rec['n_unstable']} unstable, ended: {rec['end']} "
+                    f"{rec['reason']} ({rec['wall_s']:.1f} s)")  # fmt: skip
+    if frames:
+        table = pd.concat(frames, ignore_index=True)[list(JOB_COLUMNS)]
+    else:
+        table = pd.DataFrame({c: pd.Series(dtype=object) for c in JOB_COLUMNS})
+    if len(table):
+        table = table.astype({"residual": float, "floquet_max_abs": float, "floquet_spread": float})
+    return table, info
+
+
+def shooting_summary(orbits: pd.DataFrame, info: list) -> dict:
+    """The critical-speed table's shooting columns of one design and pair from :func:`periodic_job`'s
+    (table, info): the converged orbits, how many of them are resolved unstable, resolved stable and
+    unresolved; the fold of a branch that turned in speed (``shooting_fold_m_per_s``, +inf when none
+    turned) and the lowest converged speed (+inf when none converged); ``shooting_status`` one clause per
+    branch (start and direction, converged/points, why it ended, Newton's reason), or why none ran."""
+    conv = orbits[orbits["converged"].astype(bool)] if len(orbits) else orbits
+    res = conv["stability_resolved"].astype(bool) if len(conv) else pd.Series(dtype=bool)
+    stable = conv["stable"].astype(bool) if len(conv) else pd.Series(dtype=bool)
+    folds = [r["fold"] for r in info if r.get("fold") is not None]
+    parts = []
+    for r in info:
+        head = f"{r['start']} {r['direction']} from {r['speed_start_m_per_s'] * 3.6:.1f} km/h"
+        if r["status"] in ("skipped", "start failed"):
+            parts.append(f"{head}: {r['status']} ({r['end']}{': ' + r['reason'] if r['reason'] else ''})")
+        else:
+            why = f", {r['reason']}" if r["reason"] else ""
+            parts.append(f"{head}: {r['n_converged']}/{r['n_points']} converged, ended: {r['end']}{why}")
+    return {
+        "shooting_converged": int(len(conv)),
+        "shooting_unstable": int((res & ~stable).sum()),
+        "shooting_stable": int((res & stable).sum()),
+        "shooting_unresolved": int((~res).sum()),
+        "shooting_fold_m_per_s": float(min(folds)) if folds else math.inf,
+        "shooting_lowest_m_per_s": float(conv["speed_m_per_s"].min()) if len(conv) else math.inf,
+        "shooting_status": "; ".join(parts) if parts else "no brute-force cycle to start from",
+    }
