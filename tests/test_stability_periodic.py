@@ -213,7 +213,7 @@ def test_shooting_summary_columns():
     assert out["shooting_fold_m_per_s"] == 63.1 and out["shooting_lowest_m_per_s"] == 63.0
     status = out["shooting_status"]
     assert "large down from 252.0 km/h: 4/5 converged, ended: Newton failed, residual stagnates" in status
-    assert "small down from 288.0 km/h: start failed (start orbit: did not converge)" in status
+    assert "small from 288.0 km/h: the start orbit did not converge (did not converge)" in status
     empty = shooting_summary(pd.DataFrame(), [])
     assert empty["shooting_fold_m_per_s"] == math.inf
     assert empty["shooting_status"].startswith("no brute-force")

@@ -6,11 +6,12 @@ Per design (one colour): the stationary solution (settled points below the stati
 at zero; stable limit cycles as markers joined by lines, filled circles from the small kick, open squares
 from the large kick continued downward in speed; the slow ramp (its slowest rate) as a thin line; points
 that did not settle as crosses, runs that derailed, left the contact table or diverged as triangles at
-their largest |y|; and the periodic orbits found by shooting (bogiesim.stability.periodic: rows of the
-periodic table, or rows of method "shooting" in the branch table) along each continued branch: a thin
-solid line where the Floquet verdict is resolved and stable, dashed where it is resolved and unstable (the
-unstable periodic branch), dotted where the orbit converged but its multipliers are not resolved (the
-non-smooth contact). Where Newton did not converge there is no line: the fold bracket of the
+their largest |y| (at the top edge of the axis, which ends 10 % above the largest amplitude of the other
+runs, where that lies beyond it); and the periodic orbits found by shooting (bogiesim.stability.periodic:
+rows of the periodic table, or rows of method "shooting" in the branch table) along each continued branch:
+a thin solid line where the Floquet verdict is resolved and stable, dashed where it is resolved and
+unstable (the unstable periodic branch), dotted where the orbit converged but its multipliers are not
+resolved (the non-smooth contact). Where Newton did not converge there is no line: the fold bracket of the
 critical-speed table, when given, is shaded, and the table says why.
 """
 
@@ -31,7 +32,7 @@ FAILED = ("derailed", "left_table", "diverged")
 MARKERS = {"brute_force_small": ("o", "full"), "brute_force_large": ("s", "none")}
 
 
-def _panel(ax, d, colour, label, stationary_amplitude):
+def _panel(ax, d, colour, label, stationary_amplitude, y_top=None):
     for method, (marker, fill) in MARKERS.items():
         m = d[d["method"] == method].sort_values("speed_m_per_s")
         if m.empty:
@@ -48,8 +49,10 @@ def _panel(ax, d, colour, label, stationary_amplitude):
         if len(uns):
             ax.plot(uns["speed_kmh"], uns["amplitude_m"] * 1e3, "x", color=colour, ms=5)
         bad = m[m["status"].isin(FAILED)]
-        if len(bad):
-            ax.plot(bad["speed_kmh"], bad["amplitude_m"] * 1e3, "^", color=colour, ms=6)
+        if len(bad):  # at their largest |y|, or at the top edge where that lies beyond the axis
+            top = ax.get_ylim()[1] if y_top is None else y_top
+            ax.plot(bad["speed_kmh"], np.minimum(bad["amplitude_m"] * 1e3, top), "^", color=colour, ms=6,
+                    clip_on=False)  # fmt: skip
     ramp = d[d["method"] == "ramp"]
     if len(ramp):
         slow = ramp[ramp["ramp_rate_m_per_s2"] == ramp["ramp_rate_m_per_s2"].min()]
@@ -91,6 +94,14 @@ def _periodic(ax, p, colour):
             i = j + 1
 
 
+def _y_top(dp) -> float:
+    """Top of a panel's amplitude axis (mm): 10 % above the largest amplitude of the runs that did not fail
+    (a derailed run's largest |y| can be tens of mm), at least 1 mm."""
+    ok = dp[~dp["status"].isin(FAILED)]
+    a = float(ok["amplitude_m"].max()) * 1e3 if len(ok) else 0.0
+    return max(1.1 * a, 1.0)
+
+
 def figure_9(branches, pairs=None, designs=None, critical=None, stationary_amplitude: float = 5e-5,
              periodic=None):  # fmt: skip
     """Bifurcation diagrams (module docstring) of ``pairs`` (default: every pair in the table, in order)
@@ -107,12 +118,14 @@ def figure_9(branches, pairs=None, designs=None, critical=None, stationary_ampli
         dp = branches[branches["pair"] == pair]
         if dp.empty:
             raise ConfigError(f"figure 9: no branch rows for pair {pair!r}")
+        y_top = _y_top(dp)
+        ax.set_ylim(-0.2, y_top)
         for j, design in enumerate(designs):
             d = dp[dp["design"] == design]
             if d.empty:
                 raise ConfigError(f"figure 9: no branch rows for design {design!r} on pair {pair!r}")
             colour = colours[j % len(colours)]
-            _panel(ax, d, colour, design, stationary_amplitude)
+            _panel(ax, d, colour, design, stationary_amplitude, y_top)
             if periodic is not None and len(periodic):
                 _periodic(ax, periodic[(periodic["pair"] == pair) & (periodic["design"] == design)], colour)
             if critical is not None:
@@ -144,7 +157,7 @@ def figure_9(branches, pairs=None, designs=None, critical=None, stationary_ampli
         Line2D([], [], color="k", lw=0.6, label="ramp (slowest rate)"),
         Line2D([], [], color="k", lw=2.0, alpha=0.5, label="stationary"),
         Line2D([], [], color="k", marker="x", ls="none", label="unsettled"),
-        Line2D([], [], color="k", marker="^", ls="none", label="derailed / left table"),
+        Line2D([], [], color="k", marker="^", ls="none", label="derailed / left table (at the top edge)"),
     ]
     shooting = (branches["method"] == "shooting").any()
     if periodic is not None and len(periodic) and periodic["converged"].astype(bool).any():

@@ -29,13 +29,14 @@ Branches (method column of the table):
 * ``ramp``: from the settled cycle of the large branch ``ramp_margin`` above the fold bracket (inside the
   run of cycles directly above it), the speed falls at the constant rate ``ramp_rate`` (a speed table over
   distance, bogiesim.vehicle.inputs) to ``ramp_margin`` below it (below speed_min if need be), and again at
-  half the rate; while the slowest ramp still lags the bisected fold by more than RAMP_LAG_TARGET (2 km/h)
-  or does not pass it, at half that rate again, at most MAX_RAMP_HALVINGS more times. Amplitude along the
-  ramp: half the peak-to-peak range of y over a centred sliding window of ``window`` s, at the speed of the
-  window centre. The ramp's fold estimate is the speed at which that amplitude first falls below
-  ``stationary_amplitude``; it lags the true fold by the decay time of the dying cycle times the rate, so
-  it converges as the rate falls: the table gives the slowest rate's estimate, its lag below the bisected
-  fold and its change from the rate twice as fast (a cross-check of the bisection).
+  half the rate; while the slowest ramp still lags the bisected fold by more than RAMP_LAG_TARGET (2 km/h,
+  or fold_bracket where that is coarser) or does not pass it, at half that rate again, at most
+  MAX_RAMP_HALVINGS more times. Amplitude along the ramp: half the peak-to-peak range of y over a centred
+  sliding window of ``window`` s, at the speed of the window centre. The ramp's fold estimate is the speed
+  at which that amplitude first falls below ``stationary_amplitude``; it lags the true fold by the decay
+  time of the dying cycle times the rate, so it converges as the rate falls: the table gives the slowest
+  rate's estimate, its lag below the bisected fold and its change from the rate twice as fast (a
+  cross-check of the bisection).
 
 Amplitude and settling criterion (:func:`settled_amplitude`): the wheelset-0 lateral displacement y of a run;
 its amplitude A = half the peak-to-peak range over the last ``window`` seconds. The run is *settled* when
@@ -559,13 +560,15 @@ def _public(r):
     return {k: v for k, v in r.items() if not k.startswith("_")}
 
 
-RAMP_LAG_TARGET = 2.0 * KMH  # m/s: the ramp is slowed down while it lags the bisected fold by more
+RAMP_LAG_TARGET = 2.0 * KMH  # m/s: the ramp is slowed down while it lags the bisected fold by more (or by
+#                              more than fold_bracket where that is coarser: it cross-checks the bisection)
 MAX_RAMP_HALVINGS = 4  # ... at most this many times beyond the configured rate and its half
 
 
 def _ramps(runner, store, rows_large, states, fold, design, pair):
     """The ramp at ramp_rate and at half of it, then at half the slowest again while the slowest one lags
-    the bisected fold (midpoint) by more than RAMP_LAG_TARGET or did not pass it, at most
+    the bisected fold (midpoint) by more than RAMP_LAG_TARGET (or fold_bracket, if coarser) or did not
+    pass it, at most
     MAX_RAMP_HALVINGS more times. Each starts from the settled cycle of the large branch at the lowest grid
     speed >= fold hi + ramp_margin inside the run of cycles directly above the fold (else that run's top,
     else the fold's upper end) and ends ramp_margin below the fold. Returns (rows, info): info the rates and
@@ -585,6 +588,7 @@ def _ramps(runner, store, rows_large, states, fold, design, pair):
         return [], {}
     v1 = max(fold["lo"] - s.ramp_margin, SPEED_RANGE[0])  # may go below speed_min: the fold must be passed
     mid = 0.5 * (fold["lo"] + fold["hi"])
+    target = max(RAMP_LAG_TARGET, s.fold_bracket)
     out, rates, ests = [], [], []
     rate, k = s.ramp_rate, 0
     while True:
@@ -603,7 +607,7 @@ def _ramps(runner, store, rows_large, states, fold, design, pair):
         k += 1
         if est == math.inf or k >= 2 + MAX_RAMP_HALVINGS:
             break
-        if k >= 2 and 0.0 < est and mid - est <= RAMP_LAG_TARGET:
+        if k >= 2 and 0.0 < est and mid - est <= target:
             break
         rate *= 0.5
     return out, {"rates": rates, "estimates": ests, "start_m_per_s": v0, "end_m_per_s": v1}

@@ -97,6 +97,15 @@ MAX_CORRECTION = 0.5  # a corrector that moves farther than this times the step 
 MIN_TANGENT_COS = 0.95  # ... or a tangent that turns by more than ~18 degrees: the step is halved
 
 
+class StartError(ConfigError):
+    """The start orbit of a periodic branch did not converge: the message names the speed and says that the
+    brute-force bracket is the answer; ``short`` is Newton's reason and residual alone."""
+
+    def __init__(self, message: str, short: str):
+        super().__init__(message)
+        self.short = short
+
+
 class FlowError(RuntimeError):
     """The integration of one period left its domain (a status other than ok); carries the status."""
 
@@ -612,9 +621,11 @@ def periodic_branch(params, wr, x_cycle, speed_start: float, speed_range, creep_
                   tol=tol)  # fmt: skip
     start = sh.solve(x0, T0, speed_start)
     if not start.converged:
-        raise ConfigError(
-            f"the limit cycle at {speed_start:g} m/s did not converge ({start.reason}, residual "
-            f"{start.residual:.3g}): the brute-force bracket is the answer for this case"
+        short = f"{start.reason}, residual {start.residual:.3g}"
+        raise StartError(
+            f"the limit cycle at {speed_start:g} m/s did not converge ({short}): the brute-force bracket is "
+            "the answer for this case",
+            short,
         )
     amp = {}
 
@@ -807,8 +818,8 @@ def periodic_job(params, wr, starts: dict, settings: PeriodicSettings, design: s
                                     min_amplitude=settings.min_amplitude, direction=direction,
                                     deadline=deadline)  # fmt: skip
             except ConfigError as e:
-                start_failed[kind] = str(e)
-                rec.update(status="start failed", end="start orbit", reason=str(e),
+                start_failed[kind] = getattr(e, "short", str(e))
+                rec.update(status="start failed", end="start orbit", reason=start_failed[kind],
                            wall_s=time.perf_counter() - t1)  # fmt: skip
                 if log is not None:
                     log(f"{design} {pair} {kind} {direction} from {v0 * 3.6:.1f} km/h: {e}")
@@ -850,11 +861,17 @@ def shooting_summary(orbits: pd.DataFrame, info: list) -> dict:
     res = conv["stability_resolved"].astype(bool) if len(conv) else pd.Series(dtype=bool)
     stable = conv["stable"].astype(bool) if len(conv) else pd.Series(dtype=bool)
     folds = [r["fold"] for r in info if r.get("fold") is not None]
-    parts = []
+    parts, failed = [], set()
     for r in info:
         head = f"{r['start']} {r['direction']} from {r['speed_start_m_per_s'] * 3.6:.1f} km/h"
-        if r["status"] in ("skipped", "start failed"):
-            parts.append(f"{head}: {r['status']} ({r['end']}{': ' + r['reason'] if r['reason'] else ''})")
+        if r["status"] == "start failed":
+            if r["start"] not in failed:  # one clause per start: both directions share the start orbit
+                failed.add(r["start"])
+                v = r["speed_start_m_per_s"] * 3.6
+                why = f"the start orbit did not converge ({r['reason']})"
+                parts.append(f"{r['start']} from {v:.1f} km/h: {why}")
+        elif r["status"] == "skipped":
+            parts.append(f"{head}: skipped ({r['end']})")
         else:
             why = f", {r['reason']}" if r["reason"] else ""
             parts.append(f"{head}: {r['n_converged']}/{r['n_points']} converged, ended: {r['end']}{why}")
