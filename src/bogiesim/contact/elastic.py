@@ -186,7 +186,7 @@ def _point_at(F, F1, F2, s0, ds, L, r0, eta0, hr, S, K, u, a, kf):
 @njit(cache=True)
 def _equivalent(g, lo, hi, level, F, F1, a, r0):
     """Load-weighted means over the region [lo, hi] (weights (r0 + F) (level - g + g_min)):
-    (rolling radius, contact angle, fractional index of the centroid, total weight)."""
+    (rolling radius, contact angle, fractional index of the centroid)."""
     g0 = np.inf
     for k in range(lo, hi + 1):
         g0 = min(g0, g[k])
@@ -204,7 +204,7 @@ def _equivalent(g, lo, hi, level, F, F1, a, r0):
         sr += w * R
         sd += w * (math.atan(-F1[k]) + a)
         sk += w * k
-    return sr / sw, sd / sw, sk / sw, sw
+    return sr / sw, sd / sw, sk / sw
 
 
 @njit(cache=True)
@@ -231,7 +231,8 @@ def elastic_side(F, F1, F2, s0, ds, L, r0, eta0, hr, Z, S, K, u, a, g, load, eps
     (bogiesim.contact._search._gap_scan). Returns the main region's penetration δ (m)."""
     km, st = _search._main_min(g)
     d_c = math.atan(-F1[km]) + a
-    delta = kp_penetration(g, km, F, s0, ds, r0, load / max(math.cos(d_c), 0.1), eps, estar, stride, gu, gw)
+    fn = load / max(math.cos(d_c), 0.1)  # the normal load of the vertical wheel load at the first contact
+    delta = kp_penetration(g, km, F, s0, ds, r0, fn, eps, estar, stride, gu, gw)
     d0 = eps * delta
     lo, hi = _region(g, km, d0)
     # the lowest other local minimum outside the main region, separated from it by a bump (as the rigid
@@ -260,9 +261,8 @@ def elastic_side(F, F1, F2, s0, ds, L, r0, eta0, hr, Z, S, K, u, a, g, load, eps
     else:
         regions[1, 0] = lo
         regions[1, 1] = hi
-    fn = load / max(math.cos(d_c), 0.1)
     for p in range(2):
-        r, d, kf, _ = _equivalent(g, regions[p, 0], regions[p, 1], d0, F, F1, a, r0)
+        r, d, kf = _equivalent(g, regions[p, 0], regions[p, 1], d0, F, F1, a, r0)
         s, srail, kw, krail = _point_at(F, F1, F2, s0, ds, L, r0, eta0, hr, S, K, u, a, kf)
         half = 0.5 * (regions[p, 1] - regions[p, 0] + 1) * ds * math.cos(d)
         if half > 0.0:
