@@ -58,14 +58,22 @@ def main():
         br, sm = bf.bifurcation(p, wr, settings, lam, args.design, args.pair, h=runner.h)
         cpu = time.process_time() - t0
         n = int((br["method"] != "ramp").sum())
-        print(f"{label}: {cpu:.2f} s CPU = {cpu / base:.1f} x baseline; {n} brute-force points + 2 ramps")
+        n_ramps = br.loc[br["method"] == "ramp", "ramp_rate_m_per_s2"].nunique()
+        print(f"{label}: {cpu:.2f} s CPU = {cpu / base:.1f} x baseline; {n} points, {n_ramps} ramps")
         print(
             f"  linear critical speed {sm['linear_critical_speed_m_per_s'] / KMH:.1f} km/h "
             f"({sm['linear_status']})"
         )
-        print(f"  fold bracket {sm['fold_lo_m_per_s'] / KMH:.2f}-{sm['fold_hi_m_per_s'] / KMH:.2f} km/h "
-              f"({sm['fold_status']}), type {sm['bifurcation_type']}, top amplitude "
-              f"{sm['top_amplitude_m'] * 1e3:.2f} mm")  # fmt: skip
+        k = 1.0 / KMH
+        fold = f"{sm['fold_lo_m_per_s'] * k:.2f}-{sm['fold_hi_m_per_s'] * k:.2f} km/h"
+        moved = sm["fold_change_on_halving_m_per_s"] * k
+        lo, hi = sm["small_kick_instability_lo_m_per_s"] * k, sm["small_kick_instability_hi_m_per_s"] * k
+        print(f"  fold bracket {fold} ({sm['fold_status']}, moved {moved:.2f} km/h by the check halving)")
+        print(f"  small kick grows from {lo:.2f}-{hi:.2f} km/h; type {sm['bifurcation_type']} "
+              f"({sm['type_reason']}); top amplitude {sm['top_amplitude_m'] * 1e3:.2f} mm")  # fmt: skip
+        rate = sm["ramp_rate_m_per_s2"] * k
+        print(f"  ramp {sm['ramp_fold_m_per_s'] * k:.1f} km/h at {rate:.4g} km/h/s, "
+              f"lag {sm['ramp_lag_m_per_s'] * k:.2f} km/h ({sm['ramp_status']})")  # fmt: skip
         return br, sm
 
     br, sm = study(s, f"study at step {s.speed_step / KMH:g} km/h")

@@ -194,6 +194,32 @@ def test_bifurcation_type_from_the_sweeps_on_synthetic_branches():
     assert none["fold_change_on_halving_m_per_s"] == -1
 
 
+def test_step_check_finds_the_fold_again_at_half_the_step():
+    """The half-step check on the subcritical toy: from the cycle one grid step above the fold's lowest
+    cycle (160 m/s) down at 10 m/s until it dies (120), bisected to the fold's width: the same fold (123.4)
+    within that width; the summary reports the distance of the two midpoints (-1 without a check)."""
+    s = BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, fold_bracket=2.0)
+    toy = _Toy(s)
+    store = bf._Store(None, None)
+    large, states = bf.large_branch(toy, store)
+    rows = [dict(r, _stationary=bf._is_stationary(r, s)) for r in large]
+    i_hi, i_lo = bf._fold_bracket(rows)
+    lo, hi, x_hi, _ = bf.refine_fold(toy, store, rows[i_hi]["speed_m_per_s"], states[i_hi],
+                                     rows[i_lo]["speed_m_per_s"])  # fmt: skip
+    fold = {"status": "fold", "lo": lo, "hi": hi, "x_hi": x_hi, "i_hi": i_hi, "amplitude": 4e-3}
+    h_lo, h_hi, half = bf.step_check(toy, store, rows, states, fold)
+    assert [r["speed_m_per_s"] for r in half[:4]] == [150.0, 140.0, 130.0, 120.0]
+    assert {r["method"] for r in half} == {"large_half_step"} and h_lo < _Toy.V_FOLD <= h_hi
+    assert h_hi - h_lo <= hi - lo + 1e-9
+    branches = pd.DataFrame([bf._public(r) for r in rows] + half, columns=list(bf.BRANCH_COLUMNS))
+    bf.check_branches(branches)
+    lin = type("L", (), {"speed": math.inf, "status": "stable in range", "frequency_hz": 0.5, "label": "x"})
+    summ = bf.summary(branches, s, lin, dict(fold, half_step=(h_lo, h_hi)), 0.2)
+    assert summ["fold_change_on_step_halving_m_per_s"] == pytest.approx(abs(0.5 * (h_lo + h_hi - lo - hi)))
+    assert summ["fold_change_on_step_halving_m_per_s"] <= 2.0
+    assert bf.summary(branches, s, lin, fold, 0.2)["fold_change_on_step_halving_m_per_s"] == -1.0
+
+
 def test_bifurcation_type_rule():
     """The rule itself (bifurcation_type) at its edges: separations within the tolerance count as no
     hysteresis; a large jump without hysteresis, a loss of stability below the fold and a cycle only the

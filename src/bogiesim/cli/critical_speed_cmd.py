@@ -82,6 +82,7 @@ def run(args):
         "fold_status": s["fold_status"],
         "fold_bracket_width_kmh": _marked(s["fold_bracket_width_m_per_s"]),
         "fold_change_on_halving_kmh": _marked(s["fold_change_on_halving_m_per_s"]),
+        "fold_change_on_step_halving_kmh": _marked(s["fold_change_on_step_halving_m_per_s"]),
         "fold_amplitude_mm": s["fold_amplitude_m"] / MM,
         "small_kick_instability_kmh": [
             _kmh(s["small_kick_instability_lo_m_per_s"]),
@@ -114,6 +115,9 @@ def run(args):
     lo, hi = out["fold_bracket_kmh"]
     print(f"  nonlinear critical speed: {out['nonlinear_critical_speed_kmh']:.1f} km/h ({s['fold_status']}; "
           f"bracket {lo:.2f}-{hi:.2f} km/h)")  # fmt: skip
+    moved = out["fold_change_on_step_halving_kmh"]
+    if moved is not None:
+        print(f"  half the speed step:      the fold moves {moved:.2f} km/h")
     slo, shi = out["small_kick_instability_kmh"]
     grows = f"{slo:.2f}-{shi:.2f} km/h" if shi < float("inf") else "nowhere in the range"
     print(f"  small kick grows from:    {grows}")

@@ -26,6 +26,10 @@ Branches (method column of the table):
   cycle to the stationary solution brackets the fold; the bracket is then halved (a run at the midpoint
   from the cycle state at its upper end) until it is at most ``fold_bracket`` wide, and halved once more
   as the check: the change of its midpoint in that last halving is reported with the bracket's width.
+* ``large_half_step`` (the check of the speed step, :func:`step_check`): from the large branch's cycle one
+  grid step above the fold's lowest cycle, downward at half the speed step until the cycle dies, bisected
+  to the same width; how far its midpoint lies from the fold's is reported (a path-dependent fold, e.g. a
+  flange cycle that survives lower when approached in finer steps, shows here).
 * ``ramp``: from the settled cycle of the large branch ``ramp_margin`` above the fold bracket (inside the
   run of cycles directly above it), the speed falls at the constant rate ``ramp_rate`` (a speed table over
   distance, bogiesim.vehicle.inputs) to ``ramp_margin`` below it (below speed_min if need be), and again at
@@ -77,7 +81,7 @@ KICK_SMALL = 0.5e-3  # m
 KICK_LARGE = 8e-3  # m
 STATIONARY_AMPLITUDE = 5e-5  # m (0.05 mm): below this the motion is the stationary solution
 SETTLE_RTOL = 0.05
-METHODS = ("brute_force_small", "brute_force_large", "ramp")
+METHODS = ("brute_force_small", "brute_force_large", "ramp", "large_half_step")
 BRANCH_COLUMNS = ("design", "pair", "method", "speed_m_per_s", "speed_kmh", "amplitude_m", "stable",
                   "settled", "status", "kick_m", "t_end_s", "ramp_rate_m_per_s2")  # fmt: skip
 CHANNEL = "y_ws0"
@@ -419,6 +423,44 @@ def refine_fold(runner: _Runner, store: _Store, v_hi, x_hi, v_lo, design="", pai
     return v_lo, v_hi, x_hi, rows
 
 
+def step_check(runner: _Runner, store: _Store, rows_large, states, fold: dict, design="", pair=""):
+    """The fold again along a path at half the speed step (the check of the speed step): from the large
+    branch's cycle one grid step above the lowest cycle of the fold (or that cycle itself), downward at
+    speed_step / 2, each speed from the state of the one above, until the branch falls to the stationary
+    solution (or below speed_min), that bracket bisected like the fold to the fold's final width. Returns
+    (lo, hi, rows): the half-step fold's bracket (None, None when the path never falls or its start is not
+    a settled cycle) and its rows (method "large_half_step")."""
+    s = runner.s
+    i = fold["i_hi"]
+    if i > 0 and _alive(rows_large[i - 1]) and states[i - 1] is not None:
+        i -= 1
+    v, x = rows_large[i]["speed_m_per_s"], states[i]
+    if x is None or rows_large[i]["status"] != "ok":
+        return None, None, []
+    half, width = 0.5 * s.speed_step, fold["hi"] - fold["lo"]
+    rows, k, lo = [], 0, None
+    while v - half >= s.speed_min - 1e-9:
+        vn = v - half
+        row, xn = store.get("half_step", k, ("half_step", float(vn), _key(x)),
+                            lambda vn=vn, xs=x: runner.point(vn, xs))  # fmt: skip
+        k += 1
+        r = _branch_row(row, "large_half_step", s.kick_large, design, pair)
+        rows.append(r)
+        if _is_stationary(r, s):
+            lo = vn
+            break
+        if xn is None:
+            return None, None, rows
+        v, x = vn, xn
+    if lo is None:
+        return None, None, rows
+    lo, hi, _, more = refine_fold(runner, store, v, x, lo, design, pair, width=width,
+                                  batch="half_step_refine")  # fmt: skip
+    for r in more:
+        r["method"] = "large_half_step"
+    return lo, hi, rows + [_public(r) for r in more]
+
+
 def _onset_bracket(rows_small, s):
     """(v_lo, v_hi): v_hi the lowest grid speed whose small-kick run lost stability (:func:`_lost`), v_lo the
     grid speed below it (0.0 when v_hi is the lowest speed: the loss lies at or below the range); None
@@ -482,7 +524,7 @@ def bifurcation(params, wr, settings: BifurcationSettings, conicity: float, desi
     large, states = large_branch(runner, store, design, pair)
     rows_large = [dict(r, _stationary=_is_stationary(r, s)) for r in large]
     bracket = _fold_bracket(rows_large)
-    refine_rows, ramps, ramp_info = [], [], {}
+    refine_rows, ramps, ramp_info, half_rows = [], [], {}, []
     fold = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf, "x_hi": None}
     if not any(_alive(r) for r in rows_large):
         pass  # the large kick decays at every speed
@@ -504,6 +546,8 @@ def bifurcation(params, wr, settings: BifurcationSettings, conicity: float, desi
         a_hi = float(amp.get(v_hi, rows_large[i_hi]["amplitude_m"]))
         fold = {"status": "fold", "lo": v_lo, "hi": v_hi, "x_hi": x_hi, "i_hi": i_hi, "coarse": coarse,
                 "amplitude": a_hi}  # fmt: skip
+        h_lo, h_hi, half_rows = step_check(runner, store, rows_large, states, fold, design, pair)
+        fold["half_step"] = (h_lo, h_hi)
         if s.ramp_rate > 0:
             ramps, ramp_info = _ramps(runner, store, rows_large, states, fold, design, pair)
     onset_rows, onset = [], None
@@ -512,8 +556,8 @@ def bifurcation(params, wr, settings: BifurcationSettings, conicity: float, desi
         o_lo, o_hi, onset_rows = refine_onset(runner, store, ob[0], ob[1], design, pair)
         onset = (o_lo, o_hi)
     lin = linear_critical_speed(params, lam=conicity, speed_range=SPEED_RANGE)
-    branches = pd.DataFrame(small + onset_rows + [_public(r) for r in rows_large + refine_rows] + ramps,
-                            columns=list(BRANCH_COLUMNS))  # fmt: skip
+    rows = small + onset_rows + [_public(r) for r in rows_large + refine_rows] + half_rows + ramps
+    branches = pd.DataFrame(rows, columns=list(BRANCH_COLUMNS))
     branches = branches.sort_values(["method", "speed_m_per_s"], kind="stable").reset_index(drop=True)
     summ = summary(branches, s, lin, fold, conicity, design, pair, onset=onset, ramp_info=ramp_info)
     summ["h_s"] = runner.h
@@ -682,6 +726,9 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
       when there is no cycle, lo 0 when the cycle survives the lowest speed), its midpoint
       ``nonlinear_critical_speed``, the bracket's width, the change of the midpoint when the bracket was
       halved once more (``fold_change_on_halving``; -1 without a fold) and the amplitude of the cycle at hi;
+      the fold found again along a path at half the speed step (``fold_half_step_lo``/``_hi``, +inf when
+      that path did not fall; :func:`step_check`) and its midpoint's distance from the nonlinear critical
+      speed (``fold_change_on_step_halving``, -1 when there is none);
     * the small kick's loss of stability (``small_kick_instability_lo``/``_hi``, bisected like the fold;
       +inf both when the small kick never grows, lo 0 when it grows at the lowest speed) and its first
       unstable grid speed ``small_branch_onset``;
@@ -716,11 +763,16 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
             ramp_lag = 0.5 * (fold["lo"] + fold["hi"]) - ests[-1]
     kind, reason, hyst = bifurcation_type(fold, onset, s.speed_min, s.speed_max, s.fold_bracket)
     nl = 0.5 * (fold["lo"] + fold["hi"]) if fold["status"] == "fold" else fold["hi"]
-    width, change = -1.0, -1.0
+    width, change, step_change = -1.0, -1.0, -1.0
+    half_lo = half_hi = math.inf
     if fold["status"] == "fold":
         width = fold["hi"] - fold["lo"]
         c = fold.get("coarse")
         change = abs(nl - 0.5 * (c[0] + c[1])) if c is not None else -1.0
+        hs = fold.get("half_step")
+        if hs is not None and hs[0] is not None:
+            half_lo, half_hi = hs
+            step_change = abs(0.5 * (half_lo + half_hi) - nl)
     unsettled = branches.loc[
         (branches["method"] != "ramp") & (branches["status"] == "unsettled"), "speed_kmh"
     ]
@@ -739,6 +791,9 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
         "fold_bracket_width_m_per_s": float(width),
         "fold_change_on_halving_m_per_s": float(change),
         "fold_amplitude_m": float(fold.get("amplitude", 0.0)),
+        "fold_half_step_lo_m_per_s": float(half_lo),
+        "fold_half_step_hi_m_per_s": float(half_hi),
+        "fold_change_on_step_halving_m_per_s": float(step_change),
         "small_kick_instability_lo_m_per_s": float(onset[0]) if onset else math.inf,
         "small_kick_instability_hi_m_per_s": float(onset[1]) if onset else math.inf,
         "small_branch_onset_m_per_s": onset_grid,
@@ -780,14 +835,15 @@ def check_speed_kmh(v_kmh, settings: BifurcationSettings, key="speed [km/h]") ->
 
 def run_count(settings: BifurcationSettings) -> int:
     """Runs a study makes at most (for progress lines): both branches, the fold bisection and its check
-    halving, the loss-of-stability bisection, the ramps."""
+    halving, the loss-of-stability bisection, the half-step check (its path a few runs), the ramps."""
     n = len(settings.speeds)
     bisect = max(0, math.ceil(math.log2(settings.speed_step / settings.fold_bracket - 1e-9)))
     ramps = 2 + MAX_RAMP_HALVINGS if settings.ramp_rate > 0 else 0
-    return 2 * n + 2 * bisect + 1 + ramps
+    return 2 * n + 3 * bisect + 1 + 4 + ramps  # the half-step path: ~4 runs and a bisection
 
 
-MARKED_COLUMNS = ("ramp_fold_change_m_per_s", "fold_bracket_width_m_per_s", "fold_change_on_halving_m_per_s")
+MARKED_COLUMNS = ("ramp_fold_change_m_per_s", "fold_bracket_width_m_per_s", "fold_change_on_halving_m_per_s",
+                  "fold_change_on_step_halving_m_per_s")  # fmt: skip
 
 
 def critical_speed_table(summaries: pd.DataFrame) -> pd.DataFrame:
