@@ -128,31 +128,20 @@ class _SuperToy(_Toy):
 
 
 def _study(toy, s):
-    """The bifurcation() pipeline on a toy: both branches, the fold bisection and its check, the small kick's
-    bisection, the summary (without ramps and without the linear model)."""
+    """The bifurcation() pipeline on a toy: both branches, the fold (bf.locate_fold: its bisection, the
+    check halving and the speed-step refinement), the small kick's bisection, the summary (without ramps and
+    without the linear model)."""
     store = bf._Store(None, None)
     small = bf.small_branch(toy, store)
     large, states = bf.large_branch(toy, store)
     rows = [dict(r, _stationary=bf._is_stationary(r, s)) for r in large]
-    fold = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf, "x_hi": None}
-    refine = []
-    br = bf._fold_bracket(rows)
-    if br is not None:
-        i_hi, i_lo = br
-        lo, hi, x_hi, refine = bf.refine_fold(toy, store, rows[i_hi]["speed_m_per_s"], states[i_hi],
-                                              rows[i_lo]["speed_m_per_s"])  # fmt: skip
-        coarse = (lo, hi)
-        lo, hi, x_hi, check = bf.refine_fold(toy, store, hi, x_hi, lo, width=0.5 * (hi - lo), batch="check")
-        refine += check
-        amp = {r["speed_m_per_s"]: r["amplitude_m"] for r in rows + refine}
-        fold = {"status": "fold", "lo": lo, "hi": hi, "x_hi": x_hi, "i_hi": i_hi, "coarse": coarse,
-                "amplitude": amp[hi]}  # fmt: skip
+    fold, refine, steps = bf.locate_fold(toy, store, rows, states)
     onset, onset_rows = None, []
     ob = bf._onset_bracket(small, s)
     if ob is not None:
         o_lo, o_hi, onset_rows = bf.refine_onset(toy, store, *ob)
         onset = (o_lo, o_hi)
-    branches = pd.DataFrame(small + onset_rows + [bf._public(r) for r in rows + refine],
+    branches = pd.DataFrame(small + onset_rows + [bf._public(r) for r in rows + refine] + steps,
                             columns=list(bf.BRANCH_COLUMNS))  # fmt: skip
     lin = type("L", (), {"speed": math.inf, "status": "stable in range", "frequency_hz": 0.5, "label": "x"})
     return bf.summary(branches, s, lin, fold, 0.2, onset=onset), refine, onset_rows
@@ -218,6 +207,42 @@ def test_step_check_finds_the_fold_again_at_half_the_step():
     assert summ["fold_change_on_step_halving_m_per_s"] == pytest.approx(abs(0.5 * (h_lo + h_hi - lo - hi)))
     assert summ["fold_change_on_step_halving_m_per_s"] <= 2.0
     assert bf.summary(branches, s, lin, fold, 0.2)["fold_change_on_step_halving_m_per_s"] == -1.0
+
+
+class _PathToy(_Toy):
+    """A fold whose location depends on the continuation's speed step, like a flange cycle near its fold: a
+    run from a cycle state at speed v0 stays on the cycle at v only if v >= V_FOLD and the jump v0 - v is at
+    most (v - V_FOLD) (the cycle's basin shrinks towards the fold). The state carries (amplitude, speed)."""
+
+    def point(self, v, x0):
+        self.calls.append(float(v))
+        amp0, v0 = float(x0[0]), float(x0[1]) if len(x0) > 1 and x0[1] > 0 else math.inf
+        stays = amp0 >= 1e-3 and v >= self.V_FOLD and (v0 - v <= v - self.V_FOLD or v0 == math.inf)
+        amp = 4e-3 + (v - self.V_FOLD) * 1e-5 if (v >= self.V_HOPF or stays) else 0.0
+        row = {"amplitude_m": amp, "settled": True, "stationary": amp == 0.0, "status": "ok", "t_end_s": 10.0,
+               "speed_m_per_s": float(v)}  # fmt: skip
+        return row, np.array([amp, float(v), 0.0])
+
+
+def test_a_path_dependent_fold_is_refined_in_the_speed_step():
+    """On _PathToy the 20 m/s grid loses the cycle at 140 (a 20 m/s jump from 160 leaves the basin), the
+    10 m/s path at 130: the half-step check moves the fold by ~10, so the step is halved again until two
+    paths agree within the tolerance; the finest path's fold is the nonlinear critical speed, nearer the
+    true fold, and the grid's fold stays in the table."""
+    s = BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, fold_bracket=1.0)
+    summ, _, _ = _study(_PathToy(s), s)
+    grid = 0.5 * (summ["fold_grid_lo_m_per_s"] + summ["fold_grid_hi_m_per_s"])
+    half = 0.5 * (summ["fold_half_step_lo_m_per_s"] + summ["fold_half_step_hi_m_per_s"])
+    nl = summ["nonlinear_critical_speed_m_per_s"]
+    assert grid == pytest.approx(140.15625) and half == pytest.approx(130.15625)
+    assert summ["fold_step_converged"] and summ["fold_change_on_step_halving_m_per_s"] <= 2.0
+    assert summ["fold_step_m_per_s"] < 10.0 and nl < half - 2.0
+    assert _PathToy.V_FOLD <= summ["fold_hi_m_per_s"] and nl - _PathToy.V_FOLD < 2.5  # within one final step
+    assert summ["fold_lo_m_per_s"] < nl < summ["fold_hi_m_per_s"]
+    # a step-independent fold (_Toy): the half-step check agrees, the grid's fold is kept
+    plain, _, _ = _study(_Toy(s), s)
+    assert plain["fold_step_m_per_s"] == 20.0 and plain["fold_step_converged"]
+    assert plain["fold_lo_m_per_s"] == plain["fold_grid_lo_m_per_s"]
 
 
 def test_bifurcation_type_rule():

@@ -83,6 +83,9 @@ def run(args):
         "fold_bracket_width_kmh": _marked(s["fold_bracket_width_m_per_s"]),
         "fold_change_on_halving_kmh": _marked(s["fold_change_on_halving_m_per_s"]),
         "fold_change_on_step_halving_kmh": _marked(s["fold_change_on_step_halving_m_per_s"]),
+        "fold_step_kmh": s["fold_step_m_per_s"] / KMH,
+        "fold_step_converged": bool(s["fold_step_converged"]),
+        "fold_grid_bracket_kmh": [_kmh(s["fold_grid_lo_m_per_s"]), _kmh(s["fold_grid_hi_m_per_s"])],
         "fold_amplitude_mm": s["fold_amplitude_m"] / MM,
         "small_kick_instability_kmh": [
             _kmh(s["small_kick_instability_lo_m_per_s"]),
@@ -117,7 +120,12 @@ def run(args):
           f"bracket {lo:.2f}-{hi:.2f} km/h)")  # fmt: skip
     moved = out["fold_change_on_step_halving_kmh"]
     if moved is not None:
-        print(f"  half the speed step:      the fold moves {moved:.2f} km/h")
+        step = out["fold_step_kmh"]
+        verdict = "converged" if out["fold_step_converged"] else "NOT converged"
+        glo, ghi = out["fold_grid_bracket_kmh"]
+        where = "" if ghi == hi else f"; grid step's fold {glo:.2f}-{ghi:.2f} km/h"
+        print(f"  speed-step check:         fold at step {step:g} km/h, moves {moved:.2f} km/h on the last "
+              f"halving ({verdict}{where})")  # fmt: skip
     slo, shi = out["small_kick_instability_kmh"]
     grows = f"{slo:.2f}-{shi:.2f} km/h" if shi < float("inf") else "nowhere in the range"
     print(f"  small kick grows from:    {grows}")

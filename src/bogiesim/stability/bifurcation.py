@@ -423,12 +423,18 @@ def refine_fold(runner: _Runner, store: _Store, v_hi, x_hi, v_lo, design="", pai
     return v_lo, v_hi, x_hi, rows
 
 
-def step_check(runner: _Runner, store: _Store, rows_large, states, fold: dict, design="", pair=""):
-    """The fold again along a path at half the speed step (the check of the speed step): from the large
+FOLD_TOLERANCE = 2.0 * KMH  # m/s: two paths whose folds agree this closely (or within fold_bracket, if
+#                            coarser) show the fold converged in the speed step
+MAX_STEP_HALVINGS = 3  # the path's step is halved at most this many times (to speed_step / 8)
+
+
+def step_check(runner: _Runner, store: _Store, rows_large, states, fold: dict, design="", pair="",
+               halvings: int = 1):  # fmt: skip
+    """The fold again along a path at a finer speed step (the check of the speed step): from the large
     branch's cycle one grid step above the lowest cycle of the fold (or that cycle itself), downward at
-    speed_step / 2, each speed from the state of the one above, until the branch falls to the stationary
-    solution (or below speed_min), that bracket bisected like the fold to the fold's final width. Returns
-    (lo, hi, rows): the half-step fold's bracket (None, None when the path never falls or its start is not
+    speed_step / 2**halvings, each speed from the state of the one above, until the branch falls to the
+    stationary solution (or below speed_min), that bracket bisected like the fold to the fold's final width.
+    Returns (lo, hi, rows): the path's fold bracket (None, None when the path never falls or its start is not
     a settled cycle) and its rows (method "large_half_step")."""
     s = runner.s
     i = fold["i_hi"]
@@ -437,11 +443,12 @@ def step_check(runner: _Runner, store: _Store, rows_large, states, fold: dict, d
     v, x = rows_large[i]["speed_m_per_s"], states[i]
     if x is None or rows_large[i]["status"] != "ok":
         return None, None, []
-    half, width = 0.5 * s.speed_step, fold["hi"] - fold["lo"]
+    dv, width = s.speed_step / 2**halvings, fold["hi"] - fold["lo"]
+    tag = "half_step" if halvings == 1 else f"step_{2**halvings}"
     rows, k, lo = [], 0, None
-    while v - half >= s.speed_min - 1e-9:
-        vn = v - half
-        row, xn = store.get("half_step", k, ("half_step", float(vn), _key(x)),
+    while v - dv >= s.speed_min - 1e-9:
+        vn = v - dv
+        row, xn = store.get(tag, k, (tag, float(vn), _key(x)),
                             lambda vn=vn, xs=x: runner.point(vn, xs))  # fmt: skip
         k += 1
         r = _branch_row(row, "large_half_step", s.kick_large, design, pair)
@@ -455,10 +462,37 @@ def step_check(runner: _Runner, store: _Store, rows_large, states, fold: dict, d
     if lo is None:
         return None, None, rows
     lo, hi, _, more = refine_fold(runner, store, v, x, lo, design, pair, width=width,
-                                  batch="half_step_refine")  # fmt: skip
+                                  batch=f"{tag}_refine")  # fmt: skip
     for r in more:
         r["method"] = "large_half_step"
     return lo, hi, rows + [_public(r) for r in more]
+
+
+def step_refinement(runner: _Runner, store: _Store, rows_large, states, fold: dict, design="", pair=""):
+    """The fold's convergence in the speed step: :func:`step_check` at half the step, and while a path's fold
+    moves by more than the tolerance (FOLD_TOLERANCE, or fold_bracket if coarser) from the previous one's
+    (the grid's first), again at half that path's step, at most MAX_STEP_HALVINGS times. A fold that moves
+    is path dependent (a cycle that survives lower when approached in finer steps: the continuation's
+    jump in speed throws a cycle near its fold out of its shrinking basin); the finest path is nearest the
+    quasi-static fold, which the slow ramps approach from the other side.
+
+    Returns (info, rows): info {"levels": [(halvings, lo, hi), ...], "converged": bool, "change": m/s moved
+    in the last halving or -1}, rows every path's rows."""
+    tol = max(FOLD_TOLERANCE, runner.s.fold_bracket)
+    prev = 0.5 * (fold["lo"] + fold["hi"])
+    levels, rows, change, converged = [], [], -1.0, False
+    for j in range(1, MAX_STEP_HALVINGS + 1):
+        lo, hi, more = step_check(runner, store, rows_large, states, fold, design, pair, halvings=j)
+        rows += more
+        if lo is None:
+            break
+        levels.append((j, lo, hi))
+        mid = 0.5 * (lo + hi)
+        change, prev = abs(mid - prev), mid
+        if change <= tol:
+            converged = True
+            break
+    return {"levels": levels, "converged": converged, "change": change}, rows
 
 
 def _onset_bracket(rows_small, s):
@@ -503,6 +537,49 @@ def ramp_fold(ramp: pd.DataFrame, stationary_amplitude: float) -> float:
     return float(ramp["speed_m_per_s"].iloc[below[0]])
 
 
+def locate_fold(runner: _Runner, store: _Store, rows_large, states, design="", pair=""):
+    """The fold of the large branch (rows from the top speed down, each with ``_stationary``; ``states``
+    their end states): the grid bracket where the cycle falls to the stationary solution, bisected
+    (:func:`refine_fold`) and halved once more as the check, then its convergence in the speed step
+    (:func:`step_refinement`: where a finer path moves it, the finest path's fold). Returns (fold,
+    refine_rows, step_rows): fold {"status", "lo", "hi", "x_hi", "i_hi", "coarse", "grid", "amplitude",
+    "half_step", "step"} as far as they exist ("no limit cycle", "cycle down to the lowest speed" or
+    "fold")."""
+    s = runner.s
+    bracket = _fold_bracket(rows_large)
+    refine_rows, half_rows = [], []
+    fold = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf, "x_hi": None}
+    if not any(_alive(r) for r in rows_large):
+        return fold, refine_rows, half_rows  # the large kick decays at every speed
+    if bracket is None:
+        fold = {"status": "cycle down to the lowest speed", "lo": 0.0, "hi": float(s.speeds[0]), "x_hi": None,
+                "amplitude": float(rows_large[-1]["amplitude_m"]), "i_hi": len(rows_large) - 1}  # fmt: skip
+        return fold, refine_rows, half_rows
+    i_hi, i_lo = bracket
+    v_hi, v_lo = rows_large[i_hi]["speed_m_per_s"], rows_large[i_lo]["speed_m_per_s"]
+    v_lo, v_hi, x_hi, refine_rows = refine_fold(runner, store, v_hi, states[i_hi], v_lo, design, pair)
+    coarse = (v_lo, v_hi)
+    # the check: one more halving of the final bracket; its midpoint's change is the fold's accuracy
+    half = 0.5 * (v_hi - v_lo)
+    v_lo, v_hi, x_hi, check_rows = refine_fold(
+        runner, store, v_hi, x_hi, v_lo, design, pair, width=half, batch="refine_check"
+    )
+    refine_rows += check_rows
+    amp = {r["speed_m_per_s"]: r["amplitude_m"] for r in rows_large + refine_rows}
+    a_hi = float(amp.get(v_hi, rows_large[i_hi]["amplitude_m"]))
+    fold = {"status": "fold", "lo": v_lo, "hi": v_hi, "x_hi": x_hi, "i_hi": i_hi, "coarse": coarse,
+            "grid": (v_lo, v_hi), "amplitude": a_hi}  # fmt: skip
+    fold["step"], half_rows = step_refinement(runner, store, rows_large, states, fold, design, pair)
+    levels = fold["step"]["levels"]
+    if levels:
+        fold["half_step"] = levels[0][1:]
+    if len(levels) > 1:  # the grid's fold moved: the finest path's fold is the nonlinear critical speed
+        _, lo_f, hi_f = levels[-1]
+        amp_f = {r["speed_m_per_s"]: r["amplitude_m"] for r in half_rows}
+        fold.update(lo=lo_f, hi=hi_f, amplitude=float(amp_f.get(hi_f, a_hi)))
+    return fold, refine_rows, half_rows
+
+
 def bifurcation(params, wr, settings: BifurcationSettings, conicity: float, design: str = "", pair: str = "",
                 checkpoint=None, progress=None, h=None, creep_table=None):  # fmt: skip
     """Both brute-force branches, the fold and loss-of-stability bisections and the ramps of vehicle
@@ -523,33 +600,10 @@ def bifurcation(params, wr, settings: BifurcationSettings, conicity: float, desi
     small = small_branch(runner, store, design, pair, states=small_states)
     large, states = large_branch(runner, store, design, pair)
     rows_large = [dict(r, _stationary=_is_stationary(r, s)) for r in large]
-    bracket = _fold_bracket(rows_large)
-    refine_rows, ramps, ramp_info, half_rows = [], [], {}, []
-    fold = {"status": "no limit cycle", "lo": math.inf, "hi": math.inf, "x_hi": None}
-    if not any(_alive(r) for r in rows_large):
-        pass  # the large kick decays at every speed
-    elif bracket is None:
-        fold = {"status": "cycle down to the lowest speed", "lo": 0.0, "hi": float(s.speeds[0]), "x_hi": None,
-                "amplitude": float(rows_large[-1]["amplitude_m"]), "i_hi": len(rows_large) - 1}  # fmt: skip
-    else:
-        i_hi, i_lo = bracket
-        v_hi, v_lo = rows_large[i_hi]["speed_m_per_s"], rows_large[i_lo]["speed_m_per_s"]
-        v_lo, v_hi, x_hi, refine_rows = refine_fold(runner, store, v_hi, states[i_hi], v_lo, design, pair)
-        coarse = (v_lo, v_hi)
-        # the check: one more halving of the final bracket; its midpoint's change is the fold's accuracy
-        half = 0.5 * (v_hi - v_lo)
-        v_lo, v_hi, x_hi, check_rows = refine_fold(
-            runner, store, v_hi, x_hi, v_lo, design, pair, width=half, batch="refine_check"
-        )
-        refine_rows += check_rows
-        amp = {r["speed_m_per_s"]: r["amplitude_m"] for r in rows_large + refine_rows}
-        a_hi = float(amp.get(v_hi, rows_large[i_hi]["amplitude_m"]))
-        fold = {"status": "fold", "lo": v_lo, "hi": v_hi, "x_hi": x_hi, "i_hi": i_hi, "coarse": coarse,
-                "amplitude": a_hi}  # fmt: skip
-        h_lo, h_hi, half_rows = step_check(runner, store, rows_large, states, fold, design, pair)
-        fold["half_step"] = (h_lo, h_hi)
-        if s.ramp_rate > 0:
-            ramps, ramp_info = _ramps(runner, store, rows_large, states, fold, design, pair)
+    fold, refine_rows, half_rows = locate_fold(runner, store, rows_large, states, design, pair)
+    ramps, ramp_info = [], {}
+    if fold["status"] == "fold" and s.ramp_rate > 0:
+        ramps, ramp_info = _ramps(runner, store, rows_large, states, fold, design, pair)
     onset_rows, onset = [], None
     ob = _onset_bracket(small, s)
     if ob is not None:
@@ -727,8 +781,12 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
       ``nonlinear_critical_speed``, the bracket's width, the change of the midpoint when the bracket was
       halved once more (``fold_change_on_halving``; -1 without a fold) and the amplitude of the cycle at hi;
       the fold found again along a path at half the speed step (``fold_half_step_lo``/``_hi``, +inf when
-      that path did not fall; :func:`step_check`) and its midpoint's distance from the nonlinear critical
-      speed (``fold_change_on_step_halving``, -1 when there is none);
+      that path did not fall; :func:`step_check`), and the step convergence (:func:`step_refinement`):
+      where the half-step fold moved by more than the tolerance the step is halved again and the finest
+      path's fold is the nonlinear critical speed, fold_lo/hi (the grid's bisected fold stays as
+      ``fold_grid_lo``/``_hi``); ``fold_step`` the step of the path the fold comes from,
+      ``fold_change_on_step_halving`` its move in the last halving (-1 when there is none) and
+      ``fold_step_converged`` whether that move is within the tolerance;
     * the small kick's loss of stability (``small_kick_instability_lo``/``_hi``, bisected like the fold;
       +inf both when the small kick never grows, lo 0 when it grows at the lowest speed) and its first
       unstable grid speed ``small_branch_onset``;
@@ -765,14 +823,23 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
     nl = 0.5 * (fold["lo"] + fold["hi"]) if fold["status"] == "fold" else fold["hi"]
     width, change, step_change = -1.0, -1.0, -1.0
     half_lo = half_hi = math.inf
+    grid_lo, grid_hi, fold_step, step_ok = fold["lo"], fold["hi"], s.speed_step, False
     if fold["status"] == "fold":
         width = fold["hi"] - fold["lo"]
+        grid_lo, grid_hi = fold.get("grid", (fold["lo"], fold["hi"]))
         c = fold.get("coarse")
-        change = abs(nl - 0.5 * (c[0] + c[1])) if c is not None else -1.0
+        change = abs(0.5 * (grid_lo + grid_hi) - 0.5 * (c[0] + c[1])) if c is not None else -1.0
         hs = fold.get("half_step")
         if hs is not None and hs[0] is not None:
             half_lo, half_hi = hs
+        st = fold.get("step")
+        if st is not None:
+            step_change, step_ok = float(st["change"]), bool(st["converged"])
+            if len(st["levels"]) > 1:
+                fold_step = s.speed_step / 2 ** st["levels"][-1][0]
+        elif half_lo < math.inf:
             step_change = abs(0.5 * (half_lo + half_hi) - nl)
+            step_ok = step_change <= max(FOLD_TOLERANCE, s.fold_bracket)
     unsettled = branches.loc[
         (branches["method"] != "ramp") & (branches["status"] == "unsettled"), "speed_kmh"
     ]
@@ -794,6 +861,10 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
         "fold_half_step_lo_m_per_s": float(half_lo),
         "fold_half_step_hi_m_per_s": float(half_hi),
         "fold_change_on_step_halving_m_per_s": float(step_change),
+        "fold_step_converged": step_ok,
+        "fold_step_m_per_s": float(fold_step),
+        "fold_grid_lo_m_per_s": float(grid_lo),
+        "fold_grid_hi_m_per_s": float(grid_hi),
         "small_kick_instability_lo_m_per_s": float(onset[0]) if onset else math.inf,
         "small_kick_instability_hi_m_per_s": float(onset[1]) if onset else math.inf,
         "small_branch_onset_m_per_s": onset_grid,
