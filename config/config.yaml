@@ -314,6 +314,8 @@ wear:
     table_dy_mm: 0.1              # contact table of the worn wheel, rebuilt every step
     output_rate_hz: 25.0          # samples of the wear runs: 3.3 m apart at 300 km/h (8 x fewer than 200 Hz:
                                   # max depth changes < 1 %, docs/physics.md §7.3)
-    conicity_amplitude_mm: 3.0    # EN 15302 conicity of the worn wheel on SR
+    conicity_amplitude_mm: 3.0    # EN 15302 conicity of the worn wheel on SR (rigid geometry, as the standard)
+    conicity_amplitudes_mm: [2.0, 3.0, 4.0]  # ... also recorded here with the critical speed at each: the
+                                  # hollow tread's conicity function has a cliff that passes 3 mm (§7.8)
     width_fraction: 0.1           # wear width: where the depth is >= 10 % of its maximum
     distribution_samples: 5000    # Figure 11 samples kept per step

@@ -289,3 +289,61 @@ def test_calibrated_first_step_of_the_baseline_is_the_documented_one():
     rec, _ = campaign_step(setup, x, initial_record(setup, x))
     assert rec.max_depth == pytest.approx(0.1144e-3, rel=0.03)
     assert rec.substeps >= 2  # the running-in step is deeper than one 0.05 mm update
+
+
+def test_worn_conicity_is_the_standard_rigid_one_at_every_recorded_amplitude():
+    """The campaign's conicity of a wheel is EN 15302's, from the rigid contact geometry, whatever contact
+    model the wear runs use (here elastic): the same number `bogiesim conicity` and the stability study give
+    for the pair, at the main amplitude and at each of conicity_amplitudes_mm; the summary has one conicity
+    and one critical-speed column per amplitude."""
+    from dataclasses import replace
+
+    from bogiesim.contact.conicity import equivalent_conicity
+    from bogiesim.profiles import hollow_wear
+    from bogiesim.wear.campaign import CampaignSetup, StepRecord, _stability, summary_frame
+
+    cfg = tiny_config(conicity_amplitudes_mm=[4.0, 2.0, 2.0])
+    setup = CampaignSetup.from_config(cfg)
+    assert setup.pair.elastic is not None and setup.settings.conicity_amplitudes == (2e-3, 4e-3)
+    x = np.array(list(setup.vehicle.design().values()))
+    worn = hollow_wear(setup.pair.wheel, depth_mm=0.4, width_mm=30.0, centre_mm=0.0)
+    for wheel in (setup.pair.wheel, worn):
+        rigid = replace(setup.pair, wheel=wheel, elastic=None).table()
+        main, function = _stability(setup, x, wheel)
+        assert main[0] == pytest.approx(equivalent_conicity(rigid, 3e-3, r0=setup.vehicle.r0), rel=1e-12)
+        assert sorted(function) == [2e-3, 4e-3]
+        for a, (lam, speed, status, _) in function.items():
+            assert lam == pytest.approx(equivalent_conicity(rigid, a, r0=setup.vehicle.r0), rel=1e-12)
+            assert speed > 0 and status
+    z = np.zeros(3)
+    rec = StepRecord(1, 1e7, worn.s, worn.z, z, z, z, {}, 0.0, 0.0, main[0], main[1], main[2], main[3],
+                     conicity_function=function)  # fmt: skip
+    row = summary_frame([rec], "D").iloc[0]
+    assert row["conicity_2mm"] == function[2e-3][0] and row["critical_speed_4mm_m_per_s"] == function[4e-3][1]
+    with pytest.raises(ConfigError, match="conicity_amplitudes_mm"):
+        CampaignSetup.from_config(tiny_config(conicity_amplitudes_mm=[0.1]))
+
+
+def test_worn_stability_figure_draws_every_recorded_amplitude(tmp_path):
+    """figure_wear_stability: the main amplitude solid per design, each other amplitude of the summary's
+    conicity function as a thin line of the design's colour, an infinite critical speed not joined."""
+    import pandas as pd
+
+    from bogiesim.plots.wear import _amplitude_columns, figure_wear_stability
+
+    rows = []
+    for d, lam in (("D", 0.2), ("B", 0.1)):
+        for k in range(3):
+            rows.append({"design": d, "distance_m": k * 1e7, "conicity": lam, "critical_speed_m_per_s": 150.0,
+                         "conicity_2mm": lam / 2, "critical_speed_2mm_m_per_s": math.inf,
+                         "conicity_3mm": lam, "critical_speed_3mm_m_per_s": 150.0,
+                         "conicity_4p5mm": 2 * lam, "critical_speed_4p5mm_m_per_s": 100.0})  # fmt: skip
+    summary = pd.DataFrame(rows)
+    assert [a for a, _, _ in _amplitude_columns(summary, 3.0)] == [2.0, 4.5]
+    fig = figure_wear_stability(summary, main_amplitude_mm=3.0)
+    a, b = fig.axes
+    labels = [t.get_text() for t in a.get_legend().get_texts()]
+    assert labels == ["D", "B", "at 2 mm", "at 4.5 mm", "at 3 mm"]  # designs in the order given
+    thin = [ln for ln in a.lines if ln.get_linewidth() == 0.8 and len(ln.get_xdata())]
+    assert len(thin) == 4 and {ln.get_linestyle() for ln in thin} == {"--", ":"}
+    fig.savefig(tmp_path / "f.png")

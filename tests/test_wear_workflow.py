@@ -1,9 +1,12 @@
 """The wear stage of the workflow: one campaign job per Table 3 design and one figure job, planned from the
 quick config; each job's params carry its own design only (a changed design reruns only its campaign)."""
 
+import pytest
 import yaml
 from conftest import ROOT
 from test_workflow import _job_counts, quick_config, run, snakemake_args
+
+pytestmark = pytest.mark.xdist_group("snakemake_checkout")  # Snakemake from the checkout, as test_workflow
 
 
 def test_dry_run_plans_one_wear_campaign_per_design(tmp_path):

@@ -15,6 +15,8 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+# Snakemake runs from the checkout (its .snakemake/ lock and metadata): one xdist worker runs them all
+pytestmark = pytest.mark.xdist_group("snakemake_checkout")
 
 
 def read_table_(path):

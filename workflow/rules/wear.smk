@@ -69,6 +69,7 @@ rule wear_figures:
         distances_km=figure_options(12).get(
             "distances_km", [30000.0, 100000.0, 180000.0, 250000.0]
         ),
+        conicity_amplitude_mm=wear_config()["wear"]["campaign"]["conicity_amplitude_mm"],
         code=CODE_WEAR_PLOTS,
     script:
         "../scripts/wear_figures.py"

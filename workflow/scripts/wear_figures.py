@@ -18,5 +18,6 @@ out = snakemake.output
 save_figure(wear.figure_11(table(snakemake.input.distributions)), out.f11, out.f11_pdf)
 save_figure(wear.figure_12(table(snakemake.input.depth), snakemake.params.distances_km), out.f12, out.f12_pdf)
 save_figure(wear.figure_13(summary), out.f13, out.f13_pdf)
-save_figure(wear.figure_wear_stability(summary), out.stability, out.stability_pdf)
+fig = wear.figure_wear_stability(summary, main_amplitude_mm=snakemake.params.conicity_amplitude_mm)
+save_figure(fig, out.stability, out.stability_pdf)
 log.info("wear figures from %d campaigns", len(snakemake.input.summary))

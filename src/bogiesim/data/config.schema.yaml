@@ -430,6 +430,14 @@ properties:
           output_rate_hz: {type: number, minimum: 20, maximum: 2000, default: 25.0}
           # EN 15302 amplitude of the worn wheel's equivalent conicity on the route's rail, mm
           conicity_amplitude_mm: {type: number, minimum: 0.5, maximum: 10, default: 3.0}
+          # more amplitudes at which the worn wheel's conicity (and the linear critical speed there) is
+          # recorded: a hollow tread's conicity function has a cliff that moves through 3 mm, mm
+          conicity_amplitudes_mm:
+            type: array
+            minItems: 1
+            maxItems: 12
+            items: {type: number, minimum: 0.5, maximum: 10}
+            default: [2.0, 3.0, 4.0]
           # wear width: lateral extent where the depth is at least this fraction of its maximum
           width_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.1}
           # contact-position / wear-number samples kept per step for Figure 11 (evenly thinned)

@@ -15,6 +15,7 @@ campaign's artefacts only (bogiesim.wear.campaign tables, SI columns; plotted in
 from __future__ import annotations
 
 import math
+import re
 
 import matplotlib
 
@@ -133,17 +134,38 @@ def figure_13(summary, designs=None):
     return fig
 
 
-def figure_wear_stability(summary, designs=None, speed_max_m_per_s: float | None = None):
+def _amplitude_columns(summary, main_mm: float) -> list:
+    """[(amplitude mm, conicity column, critical-speed column)] of the summary's conicity function, without
+    the main amplitude (campaign.summary_frame's ``conicity_<A>mm``)."""
+    out = []
+    for c in summary.columns:
+        m = re.fullmatch(r"conicity_([0-9p]+)mm", c)
+        if m:
+            a = float(m.group(1).replace("p", "."))
+            cs = f"critical_speed_{m.group(1)}mm_m_per_s"
+            if abs(a - main_mm) > 1e-9 and cs in summary:
+                out.append((a, c, cs))
+    return sorted(out)
+
+
+def figure_wear_stability(summary, designs=None, speed_max_m_per_s: float | None = None,
+                          main_amplitude_mm: float = 3.0):  # fmt: skip
     """(a) the worn wheel's equivalent conicity and (b) the linear critical speed at it (km/h) against the
-    distance run, per design, from a summary table (design, distance_m, conicity, critical_speed_m_per_s).
-    A speed of +inf (stable over the searched range) is drawn at ``speed_max_m_per_s`` (default: the top
-    of bogiesim.stability.linear's speed range, 900 km/h) with an open marker, not joined by a line."""
+    distance run, per design, from a summary table (design, distance_m, conicity, critical_speed_m_per_s;
+    the conicity at ``main_amplitude_mm``, solid). The summary's other amplitudes (``conicity_<A>mm``,
+    ``critical_speed_<A>mm_m_per_s``) are drawn thin in the design's colour, dashed, dotted, dash-dotted in
+    increasing amplitude: a hollow tread's conicity function has a cliff that moves through the main
+    amplitude, and these show it. A speed of +inf (stable over the searched range) is drawn at
+    ``speed_max_m_per_s`` (default: the top of bogiesim.stability.linear's speed range, 900 km/h) with an
+    open marker, not joined by a line."""
     from ..stability.linear import SPEED_RANGE
 
     designs = _designs(summary, designs)
     fig, (a, b) = plt.subplots(1, 2, figsize=(10.4, 3.8))
     top = speed_max_m_per_s or SPEED_RANGE[1]
     unit, xlabel = _distance_axis(summary["distance_m"])
+    extra = _amplitude_columns(summary, main_amplitude_mm)
+    styles = ("--", ":", "-.")
     for name in designs:
         d = summary[summary["design"] == name].sort_values("distance_m")
         x = d["distance_m"].to_numpy() / unit
@@ -155,6 +177,15 @@ def figure_wear_stability(summary, designs=None, speed_max_m_per_s: float | None
         b.plot(x[~inf], vc[~inf] / KMH, "o", ms=3, color=line.get_color())
         if inf.any():
             b.plot(x[inf], np.full(inf.sum(), top / KMH), "^", mfc="none", color=line.get_color())
+        for k, (_, cc, cs) in enumerate(extra):
+            ls = styles[k % len(styles)]
+            a.plot(x, d[cc].to_numpy(), ls, lw=0.8, color=line.get_color())
+            v = d[cs].to_numpy(dtype=float)
+            b.plot(x, np.where(np.isfinite(v), v, np.nan) / KMH, ls, lw=0.8, color=line.get_color())
+    for k, (amp, _, _) in enumerate(extra):  # legend entries for the line styles (grey)
+        a.plot([], [], styles[k % len(styles)], lw=0.8, color="0.4", label=f"at {amp:g} mm")
+    if extra:
+        a.plot([], [], "-", color="0.4", label=f"at {main_amplitude_mm:g} mm")
     a.set_ylabel("equivalent conicity (EN 15302) [-]")
     b.set_ylabel("linear critical speed [km/h]")
     for ax, t in ((a, "(a) worn wheel's conicity"), (b, "(b) linear critical speed")):

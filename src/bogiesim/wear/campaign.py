@@ -80,7 +80,8 @@ class CampaignSettings:
     """The ``wear.campaign`` section in SI: ``step`` and ``until`` (m of running), ``smoothing`` window,
     ``max_step_depth``, lateral ``grid_step``, contact-table ``table_dy``, output interval ``out_dt`` (s) of
     the wear runs, ``conicity_amplitude`` (m), ``width_fraction``, ``distribution_samples``; the adaptive
-    update's ``max_update_depth`` (m) and ``max_substeps``; ``smoothing_passes`` of the moving average."""
+    update's ``max_update_depth`` (m) and ``max_substeps``; ``smoothing_passes`` of the moving average;
+    ``conicity_amplitudes`` (m) at which the worn wheel's conicity function is also recorded."""
 
     step: float
     until: float
@@ -95,6 +96,7 @@ class CampaignSettings:
     max_update_depth: float = 0.05e-3
     max_substeps: int = 16
     smoothing_passes: int = 3
+    conicity_amplitudes: tuple = (2e-3, 3e-3, 4e-3)
 
     @property
     def n_steps(self) -> int:
@@ -118,7 +120,14 @@ class CampaignSettings:
             max_update_depth=float(c["max_update_depth_mm"]) * MM,
             max_substeps=int(c["max_substeps"]),
             smoothing_passes=int(c["smoothing_passes"]),
+            conicity_amplitudes=_amplitudes(c["conicity_amplitudes_mm"]),
         )
+
+
+def _amplitudes(values) -> tuple:
+    """The sorted, distinct EN 15302 amplitudes (m) of ``wear.campaign.conicity_amplitudes_mm`` (each in
+    0.5-10 mm: the schema checks them, naming the key)."""
+    return tuple(v * MM for v in sorted({float(v) for v in values}))
 
 
 def n_steps(until: float, step: float) -> int:
@@ -261,7 +270,8 @@ class StepRecord:
     (``segments``); the Figure 11 samples of the tangent run at the start of the step
     (``contact_position`` m, ``wear_number`` N, from the profile of ``distance - step``); ``timing``: CPU
     seconds of this process per part of the step; ``substeps`` the updates the step took (adaptive update,
-    :func:`campaign_step`)."""
+    :func:`campaign_step`); ``conicity_function`` {amplitude m: (conicity, critical speed m/s, status,
+    mode)} at the settings' ``conicity_amplitudes`` (:func:`_stability`)."""
 
     step: int
     distance: float
@@ -282,6 +292,7 @@ class StepRecord:
     wear_number: np.ndarray = field(default_factory=lambda: np.zeros(0))
     timing: dict = field(default_factory=dict)
     substeps: int = 1
+    conicity_function: dict = field(default_factory=dict)
 
     def profile(self, like):
         """The worn wheel as a bogiesim.profiles.Profile (kind, smoothing and name of ``like``)."""
@@ -300,15 +311,26 @@ def wear_measures(grid, depth, fraction: float) -> tuple[float, float]:
     return dmax, float(grid[idx[-1]] - grid[idx[0]])
 
 
-def _stability(setup: CampaignSetup, x, table):
+def _stability(setup: CampaignSetup, x, wheel):
+    """The worn ``wheel``'s EN 15302 equivalent conicity on the route's rail and the design's linear
+    critical speed on that cone (bogiesim.stability.linear), at the settings' conicity_amplitude and at each
+    of its conicity_amplitudes. The conicity is the standard's, from the rigid contact geometry (the same
+    as the stability study's pairs), whatever contact model the wear runs use. Returns (main, function):
+    main (lam, speed m/s, status, mode label) at conicity_amplitude, function {amplitude: the same}."""
     from ..contact.conicity import equivalent_conicity
     from ..problem import DESIGN
     from ..stability.linear import linear_critical_speed
 
-    lam = equivalent_conicity(table, setup.settings.conicity_amplitude, r0=setup.vehicle.r0)
+    rigid = replace(setup.pair, wheel=wheel, elastic=None).table()
     params = setup.vehicle.with_design(DESIGN.named(x))
-    cs = linear_critical_speed(params, lam=max(lam, 1e-3))
-    return lam, cs
+    st = setup.settings
+    out = {}
+    for a in sorted({st.conicity_amplitude, *st.conicity_amplitudes}):
+        lam = equivalent_conicity(rigid, a, r0=setup.vehicle.r0)
+        cs = linear_critical_speed(params, lam=max(lam, 1e-3))
+        out[a] = (float(lam), float(cs.speed), cs.status, cs.label)
+    function = {a: v for a, v in out.items() if a in st.conicity_amplitudes}
+    return out[st.conicity_amplitude], function
 
 
 def _with_table(setup: CampaignSetup, table):
@@ -340,13 +362,12 @@ def _thin(a: np.ndarray, n: int) -> np.ndarray:
     return a[np.linspace(0, a.size - 1, n).round().astype(int)]
 
 
-def initial_record(setup: CampaignSetup, x, table=None) -> StepRecord:
+def initial_record(setup: CampaignSetup, x) -> StepRecord:
     """Record 0: the new wheel (no wear), its conicity and the design's linear critical speed there."""
     t = _clock()
-    table = setup.pair.table() if table is None else table
-    lam, cs = _stability(setup, x, table)
-    z = np.zeros_like(setup.grid)
     w = setup.pair.wheel
+    (lam, speed, status, label), function = _stability(setup, x, w)
+    z = np.zeros_like(setup.grid)
     return StepRecord(
         0,
         0.0,
@@ -358,11 +379,12 @@ def initial_record(setup: CampaignSetup, x, table=None) -> StepRecord:
         {k: z.copy() for k in WHEEL_CLASSES},
         0.0,
         0.0,
-        float(lam),
-        float(cs.speed),
-        cs.status,
-        cs.label,
+        lam,
+        speed,
+        status,
+        label,
         timing={"stability_s": _clock() - t},
+        conicity_function=function,
     )
 
 
@@ -492,7 +514,7 @@ def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tupl
     depth = setup.pair.wheel(setup.grid) - wheel(setup.grid)
     dmax, width = wear_measures(setup.grid, depth, st.width_fraction)
     t = _clock()
-    lam, cs = _stability(setup, x, table)
+    (lam, speed, status, label), function = _stability(setup, x, wheel)
     timing["stability_s"] += _clock() - t
     rec = StepRecord(
         k,
@@ -505,15 +527,16 @@ def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tupl
         class_total,
         dmax,
         width,
-        float(lam),
-        float(cs.speed),
-        cs.status,
-        cs.label,
+        lam,
+        speed,
+        status,
+        label,
         segments,
         cpos,
         wnum,
         timing,
         n_sub,
+        function,
     )
     return rec, table
 
@@ -594,7 +617,7 @@ def run_campaign(
     table = None
     if not records:
         table = setup.pair.table()
-        records.append(initial_record(setup, x, table))
+        records.append(initial_record(setup, x))
         if checkpoint is not None:
             checkpoint.save(_step_name(0), records[0])
     times = []
@@ -620,7 +643,9 @@ def run_campaign(
 # --- tables of a finished campaign (artefacts; SI columns) ---------------------------------------------
 def summary_frame(records, design: str = ""):
     """One row per record: design, step, distance_m, max_depth_m, width_m, conicity, critical speed (m/s),
-    status and mode, the updates the step took (``substeps``) and its time breakdown (s)."""
+    status and mode, the updates the step took (``substeps``) and its time breakdown (s), and per amplitude
+    A of the conicity function ``conicity_<A>mm`` and ``critical_speed_<A>mm_m_per_s`` (A in mm, "." as
+    "p": conicity_2p5mm)."""
     import pandas as pd
 
     rows = []
@@ -638,6 +663,10 @@ def summary_frame(records, design: str = ""):
             "max_step_depth_m": float(np.max(r.step_depth)),
             "substeps": int(getattr(r, "substeps", 1)),
         }
+        for a, (lam, speed, _, _) in sorted(getattr(r, "conicity_function", {}).items()):
+            mm = f"{a / MM:g}".replace(".", "p")
+            row[f"conicity_{mm}mm"] = lam
+            row[f"critical_speed_{mm}mm_m_per_s"] = speed
         row.update({k: float(r.timing.get(k, 0.0)) for k in TIMING_KEYS})
         rows.append(row)
     return pd.DataFrame(rows)
