@@ -245,6 +245,42 @@ def test_a_path_dependent_fold_is_refined_in_the_speed_step():
     assert plain["fold_lo_m_per_s"] == plain["fold_grid_lo_m_per_s"]
 
 
+class _FlangeToy(_Toy):
+    """A tread cycle (0.5 mm) from the fold at V_FOLD and the Hopf point at V_HOPF up, and a flange cycle
+    (6 mm) that a run from a large state keeps down to 180 m/s but a small kick reaches only from 220 m/s:
+    a second hysteresis, above the first."""
+
+    def point(self, v, x0):
+        self.calls.append(float(v))
+        a0 = float(np.max(x0))
+        if v >= 220.0 or (v >= 180.0 and a0 >= 3e-3):
+            amp = 6e-3
+        elif v >= self.V_HOPF or (v >= self.V_FOLD and a0 >= 1e-4):
+            amp = 0.5e-3
+        else:
+            amp = 0.0
+        row = {"amplitude_m": amp, "settled": True, "stationary": amp == 0.0, "status": "ok", "t_end_s": 10.0,
+               "speed_m_per_s": float(v)}  # fmt: skip
+        return row, np.full(3, amp)
+
+
+def test_the_large_cycle_own_hysteresis_is_reported():
+    """D on NW-SR's shape: the type is taken at the lowest fold (the tread cycle), and the flange cycle's own
+    hysteresis (survives down to 180, the small kick reaches it from 220 m/s) is reported beside it; a
+    large cycle that falls straight to the stationary solution (_Toy) has none."""
+    s = BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, fold_bracket=1.0)
+    summ, _, _ = _study(_FlangeToy(s), s)
+    assert summ["large_cycle_survives_to_m_per_s"] == 180.0
+    assert summ["small_kick_reaches_large_m_per_s"] == 220.0
+    assert summ["large_cycle_amplitude_m"] == 6e-3 and summ["large_cycle_drop_to_m"] == 0.5e-3
+    assert summ["large_cycle_hysteresis_m_per_s"] == 40.0 and summ["large_cycle_type"] == "subcritical"
+    assert "hysteresis of its own" in summ["type_reason"]
+    plain, _, _ = _study(_Toy(s), s)
+    assert plain["large_cycle_type"] == "none" and plain["large_cycle_survives_to_m_per_s"] == math.inf
+    table = bf.critical_speed_table(pd.DataFrame([summ]))
+    assert table["large_cycle_amplitude_mm"].iloc[0] == pytest.approx(6.0)
+
+
 def test_bifurcation_type_rule():
     """The rule itself (bifurcation_type) at its edges: separations within the tolerance count as no
     hysteresis; a large jump without hysteresis, a loss of stability below the fold and a cycle only the

@@ -770,6 +770,51 @@ def bifurcation_type(fold: dict, onset, speed_min: float, speed_max: float,
     return "undetermined", f"no hysteresis resolved ({agree}), but {big}", hyst
 
 
+LARGE_CYCLE_FRACTION = 0.5  # a "large" cycle: at least this fraction of the top speed's cycle amplitude ...
+LARGE_CYCLE_MIN = CONTINUOUS_AMPLITUDE  # ... and at least 1 mm (a flange-contact cycle, not a tread one)
+
+
+def large_cycle_hysteresis(big: pd.DataFrame, small: pd.DataFrame, s: BifurcationSettings) -> dict:
+    """The hysteresis of the large (flange-contact) cycle itself, which the type taken at the lowest fold
+    does not describe: followed down from the top speed, the large branch keeps a cycle of at least
+    LARGE_CYCLE_FRACTION of its top amplitude (and >= LARGE_CYCLE_MIN) down to ``survives_to``, below which
+    it drops to a smaller cycle that is not the stationary solution (``drop_to`` its amplitude); the small
+    kick settles on such a large cycle first at ``reached_from``. A large cycle that survives more than one
+    speed step below where the small kick reaches it coexists with a small cycle: a subcritical jump of its
+    own. Grid resolution (no bisection). Returns the summary's ``large_cycle_*`` values (m, m/s; +inf and
+    0.0 where there is none)."""
+    out = {"large_cycle_amplitude_m": 0.0, "large_cycle_survives_to_m_per_s": math.inf,
+           "large_cycle_drop_to_m": 0.0, "small_kick_reaches_large_m_per_s": math.inf,
+           "large_cycle_hysteresis_m_per_s": 0.0, "large_cycle_type": "none"}  # fmt: skip
+    ok = big[(big["status"] == "ok") & big["settled"]].sort_values("speed_m_per_s", ascending=False)
+    if ok.empty:
+        return out
+    top = float(ok["amplitude_m"].iloc[0])
+    thr = max(LARGE_CYCLE_FRACTION * top, LARGE_CYCLE_MIN)
+    if top < thr:
+        return out
+    keep, drop = None, None
+    for r in ok.itertuples():
+        if r.amplitude_m >= thr:
+            keep = r
+        else:
+            drop = r
+            break
+    if drop is None or drop.amplitude_m < s.stationary_amplitude:
+        return out  # the large cycle runs down to the lowest speed, or falls straight to the stationary one
+    out.update(large_cycle_amplitude_m=float(keep.amplitude_m), large_cycle_survives_to_m_per_s=float(
+        keep.speed_m_per_s), large_cycle_drop_to_m=float(drop.amplitude_m))  # fmt: skip
+    sm = small[(small["status"] == "ok") & small["settled"] & (small["amplitude_m"] >= thr)]
+    if len(sm):
+        reach = float(sm["speed_m_per_s"].min())
+        out["small_kick_reaches_large_m_per_s"] = reach
+        hyst = reach - float(keep.speed_m_per_s)
+        out["large_cycle_hysteresis_m_per_s"] = max(hyst, 0.0)
+        if hyst > s.speed_step * (1 + 1e-9):
+            out["large_cycle_type"] = "subcritical"
+    return out
+
+
 def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, conicity: float, design="",
             pair="", onset=None, ramp_info=None) -> dict:  # fmt: skip
     """One row of the critical-speed table (every speed in m/s; :func:`critical_speed_table` adds km/h):
@@ -793,7 +838,9 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
     * the bifurcation type from those two (:func:`bifurcation_type`), its reason and the hysteresis;
     * the ramps: the estimate at the slowest rate, that rate, its lag below the bisected fold and the
       change from the rate twice as fast (-1 unless both passed the fold: ``ramp_status``);
-    * the large branch's amplitude and status at the top speed; the speeds whose runs did not settle."""
+    * the large branch's amplitude and status at the top speed; the speeds whose runs did not settle;
+    * the large (flange-contact) cycle's own hysteresis, :func:`large_cycle_hysteresis` (``large_cycle_*``,
+      ``small_kick_reaches_large``), named in the type's reason where it is subcritical."""
     big = branches[branches["method"] == "brute_force_large"]
     small = branches[branches["method"] == "brute_force_small"]
     top = big.loc[big["speed_m_per_s"].idxmax()] if len(big) else None
@@ -820,6 +867,14 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
         if 0.0 < ests[-1] < math.inf and fold["status"] == "fold":
             ramp_lag = 0.5 * (fold["lo"] + fold["hi"]) - ests[-1]
     kind, reason, hyst = bifurcation_type(fold, onset, s.speed_min, s.speed_max, s.fold_bracket)
+    large = large_cycle_hysteresis(big, small, s)
+    if large["large_cycle_type"] == "subcritical":
+        k = 1.0 / KMH
+        a_mm, drop_mm = large["large_cycle_amplitude_m"] * 1e3, large["large_cycle_drop_to_m"] * 1e3
+        reason += (f"; the {a_mm:.1f} mm cycle has a hysteresis of its own: it survives down to "
+                   f"{large['large_cycle_survives_to_m_per_s'] * k:.0f} km/h (then {drop_mm:.2f} mm), "
+                   f"the small kick reaches it from "
+                   f"{large['small_kick_reaches_large_m_per_s'] * k:.0f} km/h")  # fmt: skip
     nl = 0.5 * (fold["lo"] + fold["hi"]) if fold["status"] == "fold" else fold["hi"]
     width, change, step_change = -1.0, -1.0, -1.0
     half_lo = half_hi = math.inf
@@ -881,6 +936,7 @@ def summary(branches: pd.DataFrame, s: BifurcationSettings, lin, fold: dict, con
         "top_status": str(top["status"]) if top is not None else "none",
         "n_unsettled": int(len(unsettled)),
         "unsettled_kmh": ",".join(f"{v:g}" for v in sorted(unsettled)),
+        **large,
     }
 
 
@@ -931,7 +987,7 @@ def critical_speed_table(summaries: pd.DataFrame) -> pd.DataFrame:
             out[c[: -len("_m_per_s")] + "_kmh"] = kmh
     if "ramp_rate_m_per_s2" in out:
         out["ramp_rate_kmh_per_s"] = out["ramp_rate_m_per_s2"] / KMH
-    for c in ("top_amplitude_m", "fold_amplitude_m"):
+    for c in ("top_amplitude_m", "fold_amplitude_m", "large_cycle_amplitude_m", "large_cycle_drop_to_m"):
         if c in out:
             out[c[:-2] + "_mm"] = out[c] / MM
     return out.sort_values(["pair", "design"]).reset_index(drop=True)
