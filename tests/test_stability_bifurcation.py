@@ -47,6 +47,12 @@ def test_kick_state():
         kick_state(0.02)
 
 
+def _toy_row(v, amp) -> dict:
+    """A toy runner's settled result at speed v with cycle amplitude amp (0: the stationary solution)."""
+    return {"amplitude_m": amp, "settled": True, "stationary": amp == 0.0, "status": "ok", "t_end_s": 10.0,
+            "speed_m_per_s": float(v)}  # fmt: skip
+
+
 class _Toy:
     """A system with a known subcritical Hopf bifurcation: the stationary solution is stable below V_HOPF,
     a large cycle of amplitude 4 mm + (v - V_FOLD) * 1e-5 s exists above V_FOLD; a run from a state on the
@@ -64,12 +70,11 @@ class _Toy:
         amp = (
             4e-3 + (v - self.V_FOLD) * 1e-5 if (v >= self.V_HOPF or (on_cycle and v >= self.V_FOLD)) else 0.0
         )
-        row = {"amplitude_m": amp, "settled": True, "stationary": amp == 0.0, "status": "ok", "t_end_s": 10.0,
-               "speed_m_per_s": float(v)}  # fmt: skip
-        return row, np.full(3, amp)
+        return _toy_row(v, amp), np.full(3, amp)
 
 
-def _toy_branches(s):
+def _toy_branches(s, more=False):
+    """Both branches of _Toy and the fold's bisection; with ``more`` also (store, states, x_hi, i_hi)."""
     toy = _Toy(s)
     store = bf._Store(None, None)
     small = bf.small_branch(toy, store)
@@ -78,6 +83,8 @@ def _toy_branches(s):
     i_hi, i_lo = bf._fold_bracket(rows)
     lo, hi, x_hi, refine = bf.refine_fold(toy, store, rows[i_hi]["speed_m_per_s"], states[i_hi],
                                           rows[i_lo]["speed_m_per_s"])  # fmt: skip
+    if more:
+        return toy, small, rows, (lo, hi), refine, (store, states, x_hi, i_hi)
     return toy, small, rows, (lo, hi), refine
 
 
@@ -188,13 +195,7 @@ def test_step_check_finds_the_fold_again_at_half_the_step():
     cycle (160 m/s) down at 10 m/s until it dies (120), bisected to the fold's width: the same fold (123.4)
     within that width; the summary reports the distance of the two midpoints (-1 without a check)."""
     s = BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, fold_bracket=2.0)
-    toy = _Toy(s)
-    store = bf._Store(None, None)
-    large, states = bf.large_branch(toy, store)
-    rows = [dict(r, _stationary=bf._is_stationary(r, s)) for r in large]
-    i_hi, i_lo = bf._fold_bracket(rows)
-    lo, hi, x_hi, _ = bf.refine_fold(toy, store, rows[i_hi]["speed_m_per_s"], states[i_hi],
-                                     rows[i_lo]["speed_m_per_s"])  # fmt: skip
+    toy, _, rows, (lo, hi), _, (store, states, x_hi, i_hi) = _toy_branches(s, more=True)
     fold = {"status": "fold", "lo": lo, "hi": hi, "x_hi": x_hi, "i_hi": i_hi, "amplitude": 4e-3}
     h_lo, h_hi, half = bf.step_check(toy, store, rows, states, fold)
     assert [r["speed_m_per_s"] for r in half[:4]] == [150.0, 140.0, 130.0, 120.0]
@@ -219,9 +220,7 @@ class _PathToy(_Toy):
         amp0, v0 = float(x0[0]), float(x0[1]) if len(x0) > 1 and x0[1] > 0 else math.inf
         stays = amp0 >= 1e-3 and v >= self.V_FOLD and (v0 - v <= v - self.V_FOLD or v0 == math.inf)
         amp = 4e-3 + (v - self.V_FOLD) * 1e-5 if (v >= self.V_HOPF or stays) else 0.0
-        row = {"amplitude_m": amp, "settled": True, "stationary": amp == 0.0, "status": "ok", "t_end_s": 10.0,
-               "speed_m_per_s": float(v)}  # fmt: skip
-        return row, np.array([amp, float(v), 0.0])
+        return _toy_row(v, amp), np.array([amp, float(v), 0.0])
 
 
 def test_a_path_dependent_fold_is_refined_in_the_speed_step():
@@ -259,9 +258,7 @@ class _FlangeToy(_Toy):
             amp = 0.5e-3
         else:
             amp = 0.0
-        row = {"amplitude_m": amp, "settled": True, "stationary": amp == 0.0, "status": "ok", "t_end_s": 10.0,
-               "speed_m_per_s": float(v)}  # fmt: skip
-        return row, np.full(3, amp)
+        return _toy_row(v, amp), np.full(3, amp)
 
 
 def test_the_large_cycle_own_hysteresis_is_reported():

@@ -124,14 +124,8 @@ def figure_13(summary, designs=None):
         x = d["distance_m"].to_numpy() / unit
         a.plot(x, d["max_depth_m"].to_numpy() / MM, "o-", ms=3, label=name)
         b.plot(x, d["width_m"].to_numpy() / MM, "o-", ms=3, label=name)
-    a.set_ylabel("maximum wear depth [mm]")
-    b.set_ylabel("wear width [mm]")
-    for ax, t in ((a, "(a) wear depth"), (b, "(b) wear width")):
-        ax.set_xlabel(xlabel)
-        ax.set_title(t)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    return fig
+    return _finish(fig, xlabel, ((a, "(a) wear depth", "maximum wear depth [mm]"),
+                                 (b, "(b) wear width", "wear width [mm]")))  # fmt: skip
 
 
 def _amplitude_columns(summary, main_mm: float) -> list:
@@ -186,11 +180,17 @@ def figure_wear_stability(summary, designs=None, speed_max_m_per_s: float | None
         a.plot([], [], styles[k % len(styles)], lw=0.8, color="0.4", label=f"at {amp:g} mm")
     if extra:
         a.plot([], [], "-", color="0.4", label=f"at {main_amplitude_mm:g} mm")
-    a.set_ylabel("equivalent conicity (EN 15302) [-]")
-    b.set_ylabel("linear critical speed [km/h]")
-    for ax, t in ((a, "(a) worn wheel's conicity"), (b, "(b) linear critical speed")):
+    panels = ((a, "(a) worn wheel's conicity", "equivalent conicity (EN 15302) [-]"),
+              (b, "(b) linear critical speed", "linear critical speed [km/h]"))  # fmt: skip
+    return _finish(fig, xlabel, panels)
+
+
+def _finish(fig, xlabel: str, panels):
+    """Labels, title and legend of each (axes, title, y label) of a distance figure; the figure, laid out."""
+    for ax, title, ylabel in panels:
         ax.set_xlabel(xlabel)
-        ax.set_title(t)
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
         ax.legend(fontsize=8)
     fig.tight_layout()
     return fig
