@@ -87,7 +87,8 @@ def critical_speed_figure(table, speed_max_m_per_s: float):
     ax.set_ylabel("linear critical speed [km/h]")
     ax.set_title(f"Linear critical speed (open triangle: stable up to {speed_max_m_per_s / KMH:.0f} km/h)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if ax.get_legend_handles_labels()[0]:  # no legend for a table without designs
+        ax.legend(fontsize=8)
     fig.tight_layout()
     return fig
 
