@@ -255,6 +255,8 @@ stability:
   continue_large: true
   ramp_rate_kmh_per_s: 1.0
   ramp_margin_kmh: 20.0
+  contact_model: elastic      # sweeps and shooting on elastic tables: the rigid centre kink sustains
+                              # sub-mm cycles of its own (docs/physics.md §10; rigid: the sensitivity)
   fold_bracket_kmh: 2.0
   stationary_amplitude_mm: 0.05
   conicity_amplitude_mm: 3.0

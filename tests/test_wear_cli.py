@@ -56,3 +56,23 @@ def test_wear_cli_refuses_a_mileage_that_is_not_whole_steps(tmp_path, capsys):
     code = main(["wear", *DESIGN_D, "--config", str(cfg), "--until-km", "300", "--step-km", "200"])
     err = capsys.readouterr().err
     assert code == 2 and "--until-km = 300 km is not a whole number" in err and "--step-km = 200 km" in err
+
+
+@pytest.mark.slow
+def test_wear_cli_stop_keeps_the_finished_steps(tmp_path, capsys):
+    """A step deeper than max_step_depth stops the campaign with the error naming the step, and nothing is
+    lost: the tables hold the steps before it (here only the new wheel) with the reason in their
+    metadata, and the last good profile is written."""
+    from bogiesim.artefacts import read_table
+
+    cfg = tiny_config(max_step_depth_mm=1e-4)
+    path = tmp_path / "cfg.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "out"
+    code = main(["wear", *DESIGN_D, "--config", str(path), "--until-km", "400", "--step-km", "200",
+                 "--out", str(out), "--no-progress"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code != 0 and "step 1" in err and "max_step_depth" in err
+    summary, meta = read_table(out / "summary.parquet")
+    assert list(summary["step"]) == [0] and "max_step_depth" in meta["stopped"]
+    assert (out / "profiles" / "last_good_0000000km.csv").is_file()

@@ -258,6 +258,18 @@ def figure_10_inputs(wildcards):
 CODE_BIFURCATION = code_hash(["bogiesim.stability.bifurcation"])
 CODE_BIFURCATION_PLOTS = code_hash(["bogiesim.plots.bifurcation"])
 CODE_PERIODIC = code_hash(["bogiesim.stability.periodic", "bogiesim.stability.designs"])
+CODE_ELASTIC = code_hash(["bogiesim.contact.elastic", "bogiesim.contact.geometry"])
+
+
+def elastic_config():
+    """What the elastic contact model depends on: the vehicle config (static wheel load, material) and
+    contact_table.epsilon (bogiesim.scenarios.build.elastic_model)."""
+    return {
+        "vehicle": dict(sorted(config.get("vehicle", {}).items())),
+        "contact_table": dict(sorted(config.get("contact_table", {}).items())),
+    }
+
+
 # the stability: keys of the shooting (bogiesim.stability.periodic); the bifurcation jobs do not read them
 PERIODIC_KEYS = ("periodic_max_points", "periodic_max_wall_s", "periodic_step_ms")
 

@@ -139,10 +139,33 @@ rule figure_10:
 
 # Nonlinear critical speeds (issue 11, part 3): one job per (design, pair), resumable per run
 # (<results>/.state/stability/), and the critical-speed table and Figure 9 from them.
+# The contact table the sweeps and the shooting run on (stability.contact_model): the rigid table, or the
+# elastic one built from it at the vehicle's static wheel load; one job per pair.
+rule stability_contact_table:
+    input:
+        wheel=lambda w: res("profiles", f"profile_{pairs()[w.pair]['wheel']}.parquet"),
+        rail=lambda w: res("profiles", f"profile_{pairs()[w.pair]['rail']}.parquet"),
+        rigid=res("profiles", "contact_{pair}.parquet"),
+    output:
+        res("stability", "contact_{pair}.parquet"),
+    log:
+        res("logs", "stability_contact_{pair}.log"),
+    conda:
+        "../envs/bogiesim.yaml"
+    params:
+        model=stability_config()["contact_model"],
+        track=lambda w: pair_track(w.pair),
+        elastic=elastic_config(),
+        code=CODE_ELASTIC,
+    script:
+        "../scripts/stability_contact_table.py"
+
+
 rule bifurcation:
     input:
         unpack(stability_design_input),
         table=res("profiles", "contact_{pair}.parquet"),
+        run_table=res("stability", "contact_{pair}.parquet"),
     output:
         res("stability", "bifurcation_{design}_{pair}.parquet"),
     log:
@@ -169,7 +192,7 @@ rule periodic:
     input:
         unpack(stability_design_input),
         branches=res("stability", "bifurcation_{design}_{pair}.parquet"),
-        table=res("profiles", "contact_{pair}.parquet"),
+        table=res("stability", "contact_{pair}.parquet"),
     output:
         res("stability", "periodic_{design}_{pair}.parquet"),
     log:

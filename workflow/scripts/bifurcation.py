@@ -26,14 +26,15 @@ table3 = read_table(snakemake.input.table3)[0] if "table3" in snakemake.input.ke
 # a Table 3 design comes with its config values; a representative ({} here) from the clustering's Table 3
 reference = {design: snakemake.params.design} if snakemake.params.design else {}
 params = design_vehicle(snakemake.params.vehicle, design, reference, table3)
-table = ContactTable.from_frame(*read_table(snakemake.input.table))
-lam = equivalent_conicity(table, settings.conicity_amplitude, r0=snakemake.params.r0_m)
-wr = table_arrays(table, params, pair)
+# the linear model's conicity is EN 15302's, from the rigid table; the runs use stability.contact_model's
+rigid = ContactTable.from_frame(*read_table(snakemake.input.table))
+lam = equivalent_conicity(rigid, settings.conicity_amplitude, r0=snakemake.params.r0_m)
+wr = table_arrays(ContactTable.from_frame(*read_table(snakemake.input.run_table)), params, pair)
 out = Path(snakemake.output[0])
 key = Checkpoint.key_for(
     {k: v for k, v in snakemake.params.items()},
     ["bogiesim.stability.bifurcation"],
-    table=snakemake.input.table,
+    table=snakemake.input.run_table,
 )
 ckpt = Checkpoint(out.parent.parent / ".state" / "stability" / f"{design}_{pair}", key)
 progress = Progress(run_count(settings), desc=f"bifurcation {design} {pair}", unit="run", every_s=20.0,

@@ -5,19 +5,15 @@ from pathlib import Path
 
 import numba
 
-from bogiesim.artefacts import read_table, script_logging, write_table
+from bogiesim.artefacts import read_table, script_logging
 from bogiesim.stability.designs import resolve_design
 from bogiesim.wear.campaign import (
     CampaignSetup,
     CampaignStopped,
     checkpoint_for,
-    depth_frame,
-    distribution_frame,
-    profile_frame,
     run_campaign,
     stored_steps,
-    summary_frame,
-    write_worn_profiles,
+    write_campaign,
 )
 
 log = script_logging(snakemake.log[0])
@@ -41,12 +37,9 @@ except CampaignStopped as exc:
     stopped = str(exc)
     log.error("campaign of design %s stopped: %s; artefacts hold its %d finished steps", name, exc,
               len(recs) - 1)  # fmt: skip
-meta = {"design": name, "stopped": stopped}
-write_table(summary_frame(recs, name), snakemake.output.summary, meta)
-write_table(depth_frame(recs, setup.grid, name), snakemake.output.depth, meta)
-write_table(profile_frame(recs, name), snakemake.output.profiles, meta)
-write_table(distribution_frame(recs, name), snakemake.output.distributions, meta)
-write_worn_profiles(recs, setup.pair.wheel, snakemake.output.files, stem=f"wheel_{name}")
+out = snakemake.output
+paths = {k: getattr(out, k) for k in ("summary", "depth", "profiles", "distributions", "files")}
+write_campaign(recs, setup, paths, name, stopped, stem=f"wheel_{name}")
 last = recs[-1]
 log.info(
     "design %s: %d steps, max depth %.4f mm, width %.1f mm, conicity %.4f at %.0f km%s",

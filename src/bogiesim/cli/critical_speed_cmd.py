@@ -2,7 +2,8 @@
 
 Example: ``bogiesim critical-speed --Kpx 55.6 --Kpy 9.2 --Csx 320 --Kncsx 11.7 --Csy 20.1 --pair WW-SR
 [--speed-range 300 700] [--config FILE] [--json]`` (K in kN/mm, C in kN*s/m, speeds in km/h; options left
-out take the config's vehicle values). Builds the pair's contact table from the config, runs the
+out take the config's vehicle values). Builds the pair's contact tables from the config (the rigid one for
+the EN 15302 conicity, the sweeps on ``stability.contact_model``'s, elastic by default), runs the
 brute-force branches from a small and a large kick, bisects the fold and ramps through it
 (bogiesim.stability.bifurcation, settings from the config's ``stability:`` section; ``--speed-range``
 narrows its speed range), and prints the linear critical speed (on the pair's equivalent conicity), the
@@ -44,7 +45,7 @@ def _marked(v):
 def run(args):
     from ..contact.conicity import equivalent_conicity
     from ..problem import DESIGN
-    from ..scenarios.build import pair_from_config
+    from ..scenarios.build import elastic_model, pair_from_config
     from ..stability import bifurcation as bf
     from ..units import KMH, MM
     from ..vehicle import params as vp
@@ -61,8 +62,8 @@ def run(args):
     x = design_from_args(args, cfg)
     params = vp.VehicleParams.from_config(cfg.get("vehicle")).with_design(DESIGN.named(x))
     profiles = pair_from_config(cfg, pair)
-    table = profiles.table()
-    lam = equivalent_conicity(table, settings.conicity_amplitude, r0=profiles.track.r0)
+    rigid, table = bf.stability_tables(profiles, settings.contact_model, elastic_model(cfg))
+    lam = equivalent_conicity(rigid, settings.conicity_amplitude, r0=profiles.track.r0)
     _, s = bf.bifurcation(params, table_arrays(table, params, pair), settings, lam, pair=pair)
     out = {
         "config": str(cfg_path),
@@ -74,6 +75,7 @@ def run(args):
         "speed_range_kmh": [settings.speed_min / KMH, settings.speed_max / KMH],
         "linear_critical_speed_kmh": _kmh(s["linear_critical_speed_m_per_s"]),
         "linear_model": "equivalent cone (EN 15302 conicity of the pair)",
+        "contact_model": settings.contact_model,
         "linear_status": s["linear_status"],
         "linear_frequency_hz": s["linear_frequency_hz"],
         "linear_mode": s["linear_label"],
@@ -115,7 +117,8 @@ def run(args):
         print(_json.dumps(out))
         return 0
     print(config_line(cfg_path, how))
-    print(f"pair {pair}: equivalent conicity {lam:.4f} at {out['conicity_amplitude_mm']:g} mm")
+    print(f"pair {pair}: equivalent conicity {lam:.4f} at {out['conicity_amplitude_mm']:g} mm; sweeps on the "
+          f"{settings.contact_model} contact table")  # fmt: skip
     lin = out["linear_critical_speed_kmh"]
     print(f"  linear critical speed:    {lin:.1f} km/h ({s['linear_status']}, {s['linear_label']}, "
           f"{s['linear_frequency_hz']:.2f} Hz)")  # fmt: skip

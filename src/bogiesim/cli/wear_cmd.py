@@ -47,7 +47,6 @@ def run(args):
     import logging
     from pathlib import Path
 
-    from ..artefacts import write_table
     from ..errors import ConfigError
     from ..problem import DESIGN
     from ..units import KMH, MM
@@ -84,23 +83,21 @@ def run(args):
                                 f"{step_s:.1f} s/step")  # fmt: skip
             bar.update(1)
 
+    paths = {"summary": out / "summary.parquet", "depth": out / "depth.parquet",
+             "profiles": out / "profiles.parquet", "distributions": out / "distributions.parquet",
+             "files": out / "profiles"}  # fmt: skip
     try:
         res = wc.run_campaign(setup, x, checkpoint=ckpt, resume=args.resume, on_step=on_step)
     except wc.CampaignStopped as e:
-        if bar is not None:
-            bar.close()
-        last = e.last_good
-        wc.write_worn_profiles([last], setup.pair.wheel, out / "profiles", stem="last_good")
+        # nothing is lost: the finished steps' tables and profiles, the reason in their metadata
+        wc.write_campaign(wc.stored_steps(ckpt), setup, paths, "cli", str(e))
+        wc.write_worn_profiles([e.last_good], setup.pair.wheel, out / "profiles", stem="last_good")
         raise
     finally:
         if bar is not None:
             bar.close()
     recs = res.records
-    write_table(wc.summary_frame(recs, "cli"), out / "summary.parquet")
-    write_table(wc.depth_frame(recs, setup.grid, "cli"), out / "depth.parquet")
-    write_table(wc.profile_frame(recs, "cli"), out / "profiles.parquet")
-    write_table(wc.distribution_frame(recs, "cli"), out / "distributions.parquet")
-    wc.write_worn_profiles(recs, setup.pair.wheel, out / "profiles")
+    wc.write_campaign(recs, setup, paths, "cli")
     steps = [
         {"step": r.step, "distance_km": r.distance / 1e3, "max_depth_mm": r.max_depth / MM,
          "width_mm": r.width / MM, "conicity": r.conicity,

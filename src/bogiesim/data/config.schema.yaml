@@ -298,6 +298,10 @@ properties:
       ramp_rate_kmh_per_s: {type: number, minimum: 0, maximum: 36, default: 1.0}   # 0: no ramp
       ramp_margin_kmh: {type: number, minimum: 1, maximum: 400, default: 20.0}
       fold_bracket_kmh: {type: number, exclusiveMinimum: 0, maximum: 400, default: 2.0}
+      # the contact tables of the nonlinear sweeps and the shooting: elastic, because the rigid tables' centre
+      # kink sustains sub-millimetre cycles of its own (docs/physics.md §10); the conicity of the linear
+      # model is EN 15302's from the rigid table either way
+      contact_model: {enum: [rigid, elastic], default: elastic}
       stationary_amplitude_mm: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.05}
       conicity_amplitude_mm: {type: number, minimum: 0.5, maximum: 10, default: 3.0}   # EN 15302, linear model
       # periodic orbits by shooting from the brute-force cycles (bogiesim.stability.periodic.periodic_job):

@@ -108,11 +108,21 @@ class ScenarioSetup:
         return build_setup(vehicle, specs, irr, sim, pairs, fidelity=fidelity, csi=csi_settings(cfg))
 
 
+def elastic_model(cfg: dict):
+    """The elastic contact model of a config (bogiesim.contact.elastic.ElasticContact): the vehicle's static
+    wheel load and material, ``contact_table.epsilon``."""
+    from ..config import schema_defaults
+    from ..contact.elastic import ElasticContact
+
+    ct = {**schema_defaults("contact_table"), **(cfg.get("contact_table") or {})}
+    vehicle = VehicleParams.from_config(cfg.get("vehicle"))
+    return ElasticContact(vehicle.static_wheel_load, vehicle.E, vehicle.nu, float(ct["epsilon"]))
+
+
 def pair_from_config(cfg: dict, pair: str) -> PairProfiles:
     """The profiles, track geometry, table grid and contact model (``contact_table.model``: rigid, or
     elastic at the vehicle's static wheel load) of ``pairs.<pair>`` in a config."""
     from ..config import schema_defaults
-    from ..contact.elastic import ElasticContact
     from ..contact.geometry import TrackGeometry
     from ..profiles import build_profile
 
@@ -126,10 +136,7 @@ def pair_from_config(cfg: dict, pair: str) -> PairProfiles:
     ct = {**schema_defaults("contact_table"), **cfg["contact_table"]}
     if ct["model"] not in ("rigid", "elastic"):
         raise ConfigError(f"contact_table.model = {ct['model']!r} is not allowed: rigid or elastic")
-    elastic = None
-    if ct["model"] == "elastic":
-        vehicle = VehicleParams.from_config(cfg.get("vehicle"))
-        elastic = ElasticContact(vehicle.static_wheel_load, vehicle.E, vehicle.nu, float(ct["epsilon"]))
+    elastic = elastic_model(cfg) if ct["model"] == "elastic" else None
     return PairProfiles(
         build_profile(wname, profiles[wname]),
         build_profile(rname, profiles[rname]),

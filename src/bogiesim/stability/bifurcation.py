@@ -94,7 +94,8 @@ class BifurcationSettings:
     ``window`` (s); kicks (m); ``continue_large``; ``ramp_rate`` (m/s^2, > 0 falling; 0 = no ramp),
     ``ramp_margin`` (m/s); ``fold_bracket`` (m/s); ``stationary_amplitude`` (m); ``conicity_amplitude``
     (m, the EN 15302 amplitude of the pair's equivalent conicity for the linear critical speed); step
-    bounds ``h_max`` (s), ``h_lambda``; output interval ``out_dt`` (s); ``pairs`` (names)."""
+    bounds ``h_max`` (s), ``h_lambda``; output interval ``out_dt`` (s); ``pairs`` (names); ``contact_model``
+    of the runs' tables (rigid or elastic: :func:`stability_tables`)."""
 
     speed_min: float = 100.0 * KMH
     speed_max: float = 900.0 * KMH
@@ -113,6 +114,7 @@ class BifurcationSettings:
     h_max: float = 5e-3
     h_lambda: float = 2.7
     out_dt: float = 5e-3
+    contact_model: str = "elastic"
     pairs: tuple = ("NW-MR", "NW-SR", "WW-SR")
 
     def __post_init__(self):
@@ -202,7 +204,25 @@ def settings_from_config(cfg: dict) -> BifurcationSettings:
         h_lambda=sim.h_lambda,
         out_dt=sim.out_dt,
         pairs=tuple(s["pairs"]),
+        contact_model=str(s["contact_model"]),
     )
+
+
+def stability_tables(profiles, model: str, elastic=None):
+    """(rigid, run): the pair's rigid contact table (its EN 15302 conicity is the linear model's) and the
+    table the sweeps and the shooting run on, the rigid one or, for ``model`` "elastic", the elastic one
+    built from it (``elastic`` a bogiesim.contact.elastic.ElasticContact). ``profiles``: a
+    bogiesim.scenarios.build.PairProfiles (its own contact model is ignored)."""
+    from dataclasses import replace
+
+    if model not in ("rigid", "elastic"):
+        raise ConfigError(f"stability.contact_model = {model!r} is not allowed: rigid or elastic")
+    rigid = replace(profiles, elastic=None).table()
+    if model == "rigid":
+        return rigid, rigid
+    if elastic is None:
+        raise ConfigError("stability.contact_model = 'elastic' needs the elastic contact model's settings")
+    return rigid, elastic.table(profiles.wheel, profiles.rail, profiles.track, rigid)
 
 
 def kick_state(amplitude: float) -> np.ndarray:

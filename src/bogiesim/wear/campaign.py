@@ -759,3 +759,18 @@ def write_worn_profiles(records, like, folder, stem: str = "wheel") -> list:
         out.append(write_profile(p, base.with_suffix(".csv")))
         out.append(write_profile_simpack(p, base.with_suffix(".prw")))
     return out
+
+
+def write_campaign(records, setup: CampaignSetup, paths: dict, design: str, stopped: str = "",
+                   stem: str = "wheel") -> None:  # fmt: skip
+    """Write a campaign's artefacts atomically: ``paths`` {"summary", "depth", "profiles", "distributions":
+    parquet files; "files": the folder of the worn profiles' CSV and .prw, :func:`write_worn_profiles`}, the
+    design's name and why the campaign stopped ("" when it ran to its end) in every table's metadata."""
+    from ..artefacts import write_table
+
+    meta = {"design": design, "stopped": stopped}
+    write_table(summary_frame(records, design), paths["summary"], meta)
+    write_table(depth_frame(records, setup.grid, design), paths["depth"], meta)
+    write_table(profile_frame(records, design), paths["profiles"], meta)
+    write_table(distribution_frame(records, design), paths["distributions"], meta)
+    write_worn_profiles(records, setup.pair.wheel, paths["files"], stem=stem)
