@@ -255,6 +255,18 @@ def _side_gap_fast(F, F1, s0, ds, L, r0, eta0, hr, Z, u, a, g, stride):
 
 
 @njit(cache=True)
+def write_point(out, base, col, r, delta, s, srail, kw, krail):
+    """One contact point's six table rows from ``base`` in column ``col``: rolling radius r, contact angle,
+    wheel and rail positions s, s_rail, wheel and rail curvatures (the row order of ContactTable)."""
+    out[base + 0, col] = r
+    out[base + 1, col] = delta
+    out[base + 2, col] = s
+    out[base + 3, col] = srail
+    out[base + 4, col] = kw
+    out[base + 5, col] = krail
+
+
+@njit(cache=True)
 def _side_output(F, F1, F2, s0, ds, L, r0, eta0, hr, Z, S, K, u, a, g, gap_main, out, col, row0, tol):
     """Fill the SIDE_ROWS quantities of one side at column ``col`` from the gap array ``g`` (z_w = 0)."""
     km, st = _main_min(g)
@@ -301,12 +313,7 @@ def _side_output(F, F1, F2, s0, ds, L, r0, eta0, hr, Z, S, K, u, a, g, gap_main,
         delta = math.atan(-f1) + a
         kw = -f2 / (1.0 + f1 * f1) ** 1.5
         base = row0 + 7 * p
-        out[base + 0, col] = r0 + f
-        out[base + 1, col] = delta
-        out[base + 2, col] = s
-        out[base + 3, col] = srail
-        out[base + 4, col] = kw
-        out[base + 5, col] = krail
+        write_point(out, base, col, r0 + f, delta, s, srail, kw, krail)
         if p == 0:
             first_gap = gk
         else:

@@ -268,12 +268,7 @@ def elastic_side(F, F1, F2, s0, ds, L, r0, eta0, hr, Z, S, K, u, a, g, load, eps
         if half > 0.0:
             kw = max(kw + krail, equivalent_curvature(fn, math.cos(d) / r, half, estar)) - krail
         base = row0 + 7 * p
-        out[base + 0, col] = r
-        out[base + 1, col] = d
-        out[base + 2, col] = s
-        out[base + 3, col] = srail
-        out[base + 4, col] = kw
-        out[base + 5, col] = krail
+        _search.write_point(out, base, col, r, d, s, srail, kw, krail)
         if p == 1:
             if best >= 0:
                 gap2 = max(bestg - g[km], 0.0) * math.cos(d)
