@@ -9,6 +9,7 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import ROOT
 
 from bogiesim.errors import ConfigError
 from bogiesim.stability import _vehicle
@@ -518,3 +519,23 @@ def test_points_resume_from_a_checkpoint(tmp_path):
     third = _Toy(BifurcationSettings(speed_min=100.0, speed_max=240.0, speed_step=20.0, kick_large=9e-3))
     bf.large_branch(third, bf._Store(ck, None))
     assert third.calls == [240.0, 100.0]  # 120 continues from the cycle at 140, 100 restarts from the kick
+
+
+def test_stability_tables_conicity_from_rigid_runs_on_the_chosen_model():
+    """stability.contact_model: the sweeps' table is the elastic one (default) or the rigid one; the
+    linear model's conicity comes from the rigid table either way (EN 15302: 0.1869 for NW-SR at 3 mm);
+    a model that is neither is refused naming the key."""
+    from bogiesim.config import load_config
+    from bogiesim.contact.conicity import equivalent_conicity
+    from bogiesim.scenarios.build import elastic_model, pair_from_config
+
+    cfg = load_config(ROOT / "config" / "config.yaml")
+    assert bf.settings_from_config(cfg).contact_model == "elastic"
+    profiles = pair_from_config(cfg, "NW-SR")
+    rigid, run = bf.stability_tables(profiles, "elastic", elastic_model(cfg))
+    assert run is not rigid
+    assert equivalent_conicity(rigid, 3e-3, r0=profiles.track.r0) == pytest.approx(0.1869, abs=5e-4)
+    r2, run2 = bf.stability_tables(profiles, "rigid")
+    assert run2 is r2 and np.array_equal(r2.y, rigid.y)
+    with pytest.raises(ConfigError, match="stability.contact_model"):
+        bf.stability_tables(profiles, "hertz")

@@ -308,8 +308,9 @@ def test_worn_conicity_is_the_standard_rigid_one_at_every_recorded_amplitude():
     x = np.array(list(setup.vehicle.design().values()))
     worn = hollow_wear(setup.pair.wheel, depth_mm=0.4, width_mm=30.0, centre_mm=0.0)
     for wheel in (setup.pair.wheel, worn):
-        rigid = replace(setup.pair, wheel=wheel, elastic=None).table()
-        main, function = _stability(setup, x, wheel)
+        rigid, run = replace(setup.pair, wheel=wheel).tables()
+        assert run is not rigid and len(run.y) == len(rigid.y)  # the runs' table is the elastic one
+        main, function = _stability(setup, x, rigid)
         assert main[0] == pytest.approx(equivalent_conicity(rigid, 3e-3, r0=setup.vehicle.r0), rel=1e-12)
         assert sorted(function) == [2e-3, 4e-3]
         for a, (lam, speed, status, _) in function.items():

@@ -52,11 +52,19 @@ class PairProfiles:
     dy: float
     elastic: object = None
 
-    def table(self):
+    def tables(self):
+        """(rigid, table): the rigid contact table (EN 15302's geometry) and the one of this contact model
+        (the same object when rigid; the elastic one is built from the rigid one)."""
         from ..contact.geometry import build_contact_table
 
         rigid = build_contact_table(self.wheel, self.rail, self.track, y_max=self.y_max, dy=self.dy)
-        return rigid if self.elastic is None else self.elastic.table(self.wheel, self.rail, self.track, rigid)
+        if self.elastic is None:
+            return rigid, rigid
+        return rigid, self.elastic.table(self.wheel, self.rail, self.track, rigid)
+
+    def table(self):
+        """The contact table of this contact model (:meth:`tables`)."""
+        return self.tables()[1]
 
 
 @dataclass(frozen=True)

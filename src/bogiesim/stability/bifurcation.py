@@ -217,12 +217,9 @@ def stability_tables(profiles, model: str, elastic=None):
 
     if model not in ("rigid", "elastic"):
         raise ConfigError(f"stability.contact_model = {model!r} is not allowed: rigid or elastic")
-    rigid = replace(profiles, elastic=None).table()
-    if model == "rigid":
-        return rigid, rigid
-    if elastic is None:
+    if model == "elastic" and elastic is None:
         raise ConfigError("stability.contact_model = 'elastic' needs the elastic contact model's settings")
-    return rigid, elastic.table(profiles.wheel, profiles.rail, profiles.track, rigid)
+    return replace(profiles, elastic=elastic if model == "elastic" else None).tables()
 
 
 def kick_state(amplitude: float) -> np.ndarray:

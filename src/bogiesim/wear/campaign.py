@@ -311,17 +311,17 @@ def wear_measures(grid, depth, fraction: float) -> tuple[float, float]:
     return dmax, float(grid[idx[-1]] - grid[idx[0]])
 
 
-def _stability(setup: CampaignSetup, x, wheel):
-    """The worn ``wheel``'s EN 15302 equivalent conicity on the route's rail and the design's linear
+def _stability(setup: CampaignSetup, x, rigid):
+    """The worn wheel's EN 15302 equivalent conicity on the route's rail and the design's linear
     critical speed on that cone (bogiesim.stability.linear), at the settings' conicity_amplitude and at each
-    of its conicity_amplitudes. The conicity is the standard's, from the rigid contact geometry (the same
-    as the stability study's pairs), whatever contact model the wear runs use. Returns (main, function):
-    main (lam, speed m/s, status, mode label) at conicity_amplitude, function {amplitude: the same}."""
+    of its conicity_amplitudes. ``rigid``: the wheel's rigid contact table (PairProfiles.tables): the
+    conicity is the standard's, from the rigid geometry (the same as the stability study's pairs), whatever
+    contact model the wear runs use. Returns (main, function): main (lam, speed m/s, status, mode label) at
+    conicity_amplitude, function {amplitude: the same}."""
     from ..contact.conicity import equivalent_conicity
     from ..problem import DESIGN
     from ..stability.linear import linear_critical_speed
 
-    rigid = replace(setup.pair, wheel=wheel, elastic=None).table()
     params = setup.vehicle.with_design(DESIGN.named(x))
     st = setup.settings
     out = {}
@@ -362,11 +362,13 @@ def _thin(a: np.ndarray, n: int) -> np.ndarray:
     return a[np.linspace(0, a.size - 1, n).round().astype(int)]
 
 
-def initial_record(setup: CampaignSetup, x) -> StepRecord:
-    """Record 0: the new wheel (no wear), its conicity and the design's linear critical speed there."""
+def initial_record(setup: CampaignSetup, x, rigid=None) -> StepRecord:
+    """Record 0: the new wheel (no wear), its conicity and the design's linear critical speed there
+    (``rigid``: the new wheel's rigid contact table, when already built)."""
     t = _clock()
     w = setup.pair.wheel
-    (lam, speed, status, label), function = _stability(setup, x, w)
+    rigid = setup.pair.tables()[0] if rigid is None else rigid
+    (lam, speed, status, label), function = _stability(setup, x, rigid)
     z = np.zeros_like(setup.grid)
     return StepRecord(
         0,
@@ -509,12 +511,12 @@ def campaign_step(setup: CampaignSetup, x, prev: StepRecord, table=None) -> tupl
         wheel = worn
         timing["update_s"] += _clock() - t
         t = _clock()
-        table = replace(setup.pair, wheel=worn).table()
+        rigid, table = replace(setup.pair, wheel=worn).tables()
         timing["table_s"] += _clock() - t
     depth = setup.pair.wheel(setup.grid) - wheel(setup.grid)
     dmax, width = wear_measures(setup.grid, depth, st.width_fraction)
     t = _clock()
-    (lam, speed, status, label), function = _stability(setup, x, wheel)
+    (lam, speed, status, label), function = _stability(setup, x, rigid)
     timing["stability_s"] += _clock() - t
     rec = StepRecord(
         k,
@@ -616,8 +618,8 @@ def run_campaign(
         )
     table = None
     if not records:
-        table = setup.pair.table()
-        records.append(initial_record(setup, x))
+        rigid, table = setup.pair.tables()
+        records.append(initial_record(setup, x, rigid))
         if checkpoint is not None:
             checkpoint.save(_step_name(0), records[0])
     times = []
