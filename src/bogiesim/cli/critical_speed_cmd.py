@@ -9,7 +9,8 @@ brute-force branches from a small and a large kick, bisects the fold and ramps t
 narrows its speed range), and prints the linear critical speed (on the pair's equivalent conicity), the
 nonlinear critical speed (the fold) with its bracket, the small kick's loss of stability with its bracket,
 the ramp's estimate and lag, the bifurcation type from the two sweeps with its reason, and the limit-cycle
-amplitude at the top speed. A full default-config run takes 5-25 s.
+amplitude at the top speed. A full default-config run takes from 10 s to 4 min of CPU (the workflow's
+bifurcation jobs on the Table 3 designs: 7-220 s; slow ramps and the speed-step refinement cost most).
 """
 
 from __future__ import annotations
