@@ -6,11 +6,30 @@ from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
-import numpy as np
-import pytest
+# numpy dispatches its float64 sin, cos, exp, log... to AVX-512 kernels where the CPU has them, and these
+# differ from its AVX2 kernels in the last bits; the simulator's near-chaotic responses amplify that
+# (Table 3 at the search fidelity: up to 1.7 % in D's A_high). The golden values (test_golden.py) are those
+# of the AVX2 kernels, so the tests run numpy without its AVX-512 targets. Must come before numpy's import.
+AVX512_TARGETS = ("X86_V4", "AVX512_ICL", "AVX512_SPR")
 
-from bogiesim.config import load_config
-from bogiesim.vehicle.params import LAW_LINEAR_CONST, VehicleParams
+
+def _cpu_has_avx512() -> bool:
+    try:
+        lines = Path("/proc/cpuinfo").read_text().splitlines()
+    except OSError:
+        return False
+    flags = next((ln for ln in lines if ln.startswith("flags")), "")
+    return "avx512f" in flags.split()
+
+
+if _cpu_has_avx512():
+    os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", " ".join(AVX512_TARGETS))
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from bogiesim.config import load_config  # noqa: E402
+from bogiesim.vehicle.params import LAW_LINEAR_CONST, VehicleParams  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT.parent / "shared" / "reference"

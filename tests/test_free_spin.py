@@ -13,7 +13,7 @@ from scipy.optimize import brentq
 
 from bogiesim.contact.creep import creep_forces_checked
 from bogiesim.errors import GeometryError
-from bogiesim.vehicle.inputs import build_inputs, creep_table_for
+from bogiesim.vehicle.inputs import build_inputs, creep_table_for, kernel_table
 from bogiesim.vehicle.layout import (
     A_FX,
     A_OM,
@@ -51,7 +51,7 @@ def _rows(wr, off, y):
     from bogiesim.vehicle.layout import N_SIDE_ROWS
 
     g = np.zeros(N_SIDE_ROWS)
-    _lookup(wr.T, off, off + N_SIDE_ROWS, wr.meta, y, g)
+    _lookup(kernel_table(wr.T), off, off + N_SIDE_ROWS, wr.meta, y, g)
     return g
 
 

@@ -24,6 +24,28 @@ def _generator():
 GOLDEN = json.loads((DATA / "golden.json").read_text())
 
 
+def _numpy_avx512_active() -> list:
+    """numpy's AVX-512 dispatch targets in use in this process (conftest turns them off before numpy's
+    import; a process that imported numpy first keeps them)."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__
+    except ImportError:  # another numpy layout: nothing to check
+        return []
+    from conftest import AVX512_TARGETS
+
+    return [f for f in AVX512_TARGETS if __cpu_features__.get(f)]
+
+
+@pytest.fixture(autouse=True)
+def _avx2_kernels():
+    active = _numpy_avx512_active()
+    if active:
+        pytest.fail(
+            f"numpy runs its AVX-512 kernels ({', '.join(active)}): the golden values are those of its "
+            "AVX2 kernels; set NPY_DISABLE_CPU_FEATURES before numpy is imported (tests/conftest.py)"
+        )
+
+
 def _assert_table3(case):
     got = _generator().compute(case)
     assert set(got) == set(GOLDEN[case]) == {"A", "B", "C", "D"}

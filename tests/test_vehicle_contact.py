@@ -5,7 +5,7 @@ balancing a known lateral force (conservation), and the run's event counts."""
 import numpy as np
 import pytest
 
-from bogiesim.vehicle.inputs import build_inputs
+from bogiesim.vehicle.inputs import build_inputs, kernel_table
 from bogiesim.vehicle.layout import (
     A_N,
     K_NONHERTZ,
@@ -49,7 +49,7 @@ def test_split_load_equal_approaches():
 
 def _rows(wr, side_off, y):
     g = np.zeros(N_SIDE_ROWS)
-    _lookup(wr.T, side_off, side_off + N_SIDE_ROWS, wr.meta, y, g)
+    _lookup(kernel_table(wr.T), side_off, side_off + N_SIDE_ROWS, wr.meta, y, g)
     return g
 
 

@@ -27,9 +27,10 @@ from .params import LAW_LINEAR_CONST, MAX_SPEED, VehicleParams, make_law_vector,
 
 #: Everything the right-hand side reads. P: parameter vector (params.Par); cdata: creep-law data
 #: (params.make_law_vector); ctab, cgrid: tabulated FASTSIM (bogiesim.contact.creep.table); T, tmeta:
-#: wheel-rail table rows (layout.T_*) and [y0, dy, n, y_max]; IRR: irregularity rows (layout.I_*); trk:
-#: layout.TRK_*; LXB, LKB, LHB: track layout break points (bogiesim.track.layout); speed: speed table
-#: (layout.SP_*); counts: event counters (layout.K_*, float64, incremented by the kernels).
+#: wheel-rail table transposed to (shift, row layout.T_*) (kernel_table), and [y0, dy, n, y_max];
+#: IRR: irregularity rows (layout.I_*); trk: layout.TRK_*; LXB, LKB, LHB: track layout break points
+#: (bogiesim.track.layout); speed: speed table (layout.SP_*); counts: event counters (layout.K_*, float64,
+#: incremented by the kernels).
 KernelInputs = namedtuple("KernelInputs", "P cdata ctab cgrid T tmeta IRR trk LXB LKB LHB speed counts")
 
 
@@ -94,6 +95,12 @@ def creep_table_for(params: VehicleParams):
     return empty_table()
 
 
+def kernel_table(T) -> np.ndarray:
+    """The wheel-rail table (rows layout.T_*, one column per shift) as the kernels read it: transposed to
+    (shift, row), C-contiguous, so that model._lookup reads two adjacent stretches of memory."""
+    return np.ascontiguousarray(np.asarray(T, dtype=np.float64).T)
+
+
 def build_inputs(params: VehicleParams, speed, wr, track, creep_table, x_start: float = 0.0) -> KernelInputs:
     """The bundle for vehicle ``params`` at ``speed`` (m/s, or knots over distance: :func:`speed_table`) on
     wheel-rail arrays ``wr`` (run.table_arrays) and track ``track`` (run.track_input), the vehicle centre
@@ -114,7 +121,7 @@ def build_inputs(params: VehicleParams, speed, wr, track, creep_table, x_start: 
         make_law_vector(params),
         creep_table.data,
         creep_table.grid,
-        wr.T,
+        kernel_table(wr.T),
         wr.meta,
         track.IRR,
         trk,

@@ -236,7 +236,9 @@ def _apply(Q, o, dx, dy, dz, fx, fy, fz):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _lookup(T, r0, r1, tmeta, y, out):
-    """Linear interpolation of table rows r0..r1-1 at shift y (caller checks |y| <= y_max)."""
+    """Linear interpolation of table rows r0..r1-1 at shift y (caller checks |y| <= y_max). ``T`` is the
+    table transposed, (shift, row) C-contiguous (inputs.build_inputs), so that one lookup reads two
+    adjacent stretches of memory."""
     u = (y - tmeta[0]) / tmeta[1]
     n = int(tmeta[2])
     i = int(math.floor(u))
@@ -246,7 +248,7 @@ def _lookup(T, r0, r1, tmeta, y, out):
         i = n - 2
     w = u - i
     for r in range(r0, r1):
-        out[r - r0] = T[r, i] * (1.0 - w) + T[r, i + 1] * w
+        out[r - r0] = T[i, r] * (1.0 - w) + T[i + 1, r] * w
 
 
 @njit(cache=True, error_model="numpy")
@@ -309,8 +311,8 @@ def rhs(t, x, xd0, gd0, hc, inp, dxdt, xd_new, gd_new, aux, work):
     gl = work[W_GLW[0] : W_GLW[1]]
     gr = work[W_GRW[0] : W_GRW[1]]
     gm = work[W_GM[0] : W_GM[1]]
-    GL = work[W_GL[0] : W_GL[1]].reshape((4, N_SIDE_ROWS))
-    GR = work[W_GR[0] : W_GR[1]].reshape((4, N_SIDE_ROWS))
+    GL = work[W_GL[0] : W_GL[1]]  # (wheelset, row) at w N_SIDE_ROWS + row (flat: no reshape call)
+    GR = work[W_GR[0] : W_GR[1]]
     wz = work[W_WZ[0] : W_WZ[1]]
     wzd = work[W_WZD[0] : W_WZD[1]]
     wzdd = work[W_WZDD[0] : W_WZDD[1]]
@@ -337,8 +339,8 @@ def rhs(t, x, xd0, gd0, hc, inp, dxdt, xd_new, gd_new, aux, work):
         _lookup(T, T_RIGHT, T_RIGHT + N_SIDE_ROWS, tmeta, yr, gr)
         _lookup(T, T_ROLL, T_ROLL + 4, tmeta, ym, gm)
         for j in range(N_SIDE_ROWS):
-            GL[w, j] = gl[j]
-            GR[w, j] = gr[j]
+            GL[w * N_SIDE_ROWS + j] = gl[j]
+            GR[w * N_SIDE_ROWS + j] = gr[j]
         ymd = ywd - 0.5 * V * (irr[6] + irr[7])
         wph[w] = gm[0] + (irr[0] - irr[1]) / srail
         wphd[w] = gm[T_DROLL - T_ROLL] * ymd + V * (irr[4] - irr[5]) / srail
@@ -492,8 +494,8 @@ def rhs(t, x, xd0, gd0, hc, inp, dxdt, xd_new, gd_new, aux, work):
         gyro = P[Par.Iy_w] * (V * kap[i] + v[16 + 2 * w])
         mx_need = P[Par.Ix_w] * wphdd[w] - MxW[w]
         for j in range(N_SIDE_ROWS):
-            gl[j] = GL[w, j]
-            gr[j] = GR[w, j]
+            gl[j] = GL[w * N_SIDE_ROWS + j]
+            gr[j] = GR[w * N_SIDE_ROWS + j]
         if points:
             _lookup(T, T_SRAIL, T_SRAIL + 2, tmeta, yrl[w], sr[0:2])
             _lookup(T, T_SRAIL + 2, T_SRAIL + 4, tmeta, yrr[w], sr[2:4])

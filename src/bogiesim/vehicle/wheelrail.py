@@ -214,10 +214,11 @@ def _point_creep(law, cdata, ctab, cgrid, g, o, n, xi, eta, spin, mu, G, nu, est
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _wheel_coeffs(geo, wa, sgn, qa, qb, out):
+def _wheel_coeffs(geo, o, wa, sgn, qa, qb, out):
     """Per unit wheel normal load N: vertical force, lateral force and roll moment about the axle
-    (out[0:3]) of a wheel whose points a, b (geo[k] = sin d, cos d, y_c, r) carry fractions wa, 1 - wa of
-    N, with per-unit-load lateral creep forces qa, qb (contact frame); sgn = +1 left, -1 right."""
+    (out[0:3]) of a wheel whose points a, b (geo[o + 4 k : o + 4 k + 4] = sin d, cos d, y_c, r) carry
+    fractions wa, 1 - wa of N, with per-unit-load lateral creep forces qa, qb (contact frame); sgn = +1
+    left, -1 right."""
     z = 0.0
     yf = 0.0
     m = 0.0
@@ -226,13 +227,14 @@ def _wheel_coeffs(geo, wa, sgn, qa, qb, out):
         if w == 0.0:
             continue
         q = qa if k == 0 else qb
-        sd = geo[k, 0]
-        cd = geo[k, 1]
+        pg = o + 4 * k
+        sd = geo[pg]
+        cd = geo[pg + 1]
         fz = cd + sgn * q * sd
         fy = q * cd - sgn * sd
         z += w * fz
         yf += w * fy
-        m += w * (geo[k, 2] * fz + geo[k, 3] * fy)
+        m += w * (geo[pg + 2] * fz + geo[pg + 3] * fy)
     out[0] = z
     out[1] = yf
     out[2] = m
@@ -260,20 +262,23 @@ def _evaluate(inp, law, geo, gl, gr, nl, nr, wal, war, omega, V, Om, ydot, phido
         n = nl if side == 0 else nr
         wa = wal if side == 0 else war
         for k in range(2):
+            pg = 8 * side + 4 * k
+            pr = 14 * side + 7 * k
+            pk = 2 * side + k
             o = 0 if k == 0 else T2
             w = wa if k == 0 else 1.0 - wa
-            sd = geo[side, k, 0]
-            cd = geo[side, k, 1]
-            yc = geo[side, k, 2]
-            r = geo[side, k, 3]
+            sd = geo[pg]
+            cd = geo[pg + 1]
+            yc = geo[pg + 2]
+            r = geo[pg + 3]
             xi = 1.0 - r * omega / V - yc * Om / V
             eta = (ydot + r * phidot - V * psi) / (V * cd)
             spin = (Om * cd - sgn * omega * sd) / V
             ni = w * n
             if w == 0.0 or ni <= 0.0:
                 for j in range(7):
-                    res[side, k, j] = 0.0
-                ksat[side, k] = 0.0
+                    res[pr + j] = 0.0
+                ksat[pk] = 0.0
                 continue
             if law == LAW_LINEAR_CONST:
                 # load-independent validation law, shared between the points by their load fractions
@@ -283,25 +288,25 @@ def _evaluate(inp, law, geo, gl, gr, nl, nr, wal, war, omega, V, Om, ydot, phido
             else:
                 fx, fy, mz = _point_creep(law, cdata, inp.ctab, inp.cgrid, g, o, ni, xi, eta, spin, P[Par.mu],
                                           P[Par.G], P[Par.nu], estar, cd / r, inp.counts)  # fmt: skip
-            res[side, k, 0] = ni
-            res[side, k, 1] = fx
-            res[side, k, 2] = fy
-            res[side, k, 3] = mz
-            res[side, k, 4] = xi
-            res[side, k, 5] = eta
-            res[side, k, 6] = spin
+            res[pr] = ni
+            res[pr + 1] = fx
+            res[pr + 2] = fy
+            res[pr + 3] = mz
+            res[pr + 4] = xi
+            res[pr + 5] = eta
+            res[pr + 6] = spin
             # tangent stiffness dFx/dxi of a saturating law F = g(|u|) u / |u| on the linear force u, from
             # the point's saturation ratio s = |F| / |u|: along u the slope is g' and across it g / |u| = s;
             # with g of Shen, Hedrick & Elkins (1983), g / (mu N) = 1 - t^3, t = 1 - |u| / (3 mu N) >= 0,
             # s = (1 + t + t^2) / 3 gives t, and g' = t^2 (exact for that law, an estimate for FASTSIM)
-            fl2 = (kx[side, k] * xi) ** 2 + (kl[side, k] * eta) ** 2
+            fl2 = (kx[pk] * xi) ** 2 + (kl[pk] * eta) ** 2
             if fl2 > 0.0:
                 sat = min(math.sqrt((fx * fx + fy * fy) / fl2), 1.0)
                 t = 0.5 * (math.sqrt(12.0 * sat - 3.0) - 1.0) if sat > 1.0 / 3.0 else 0.0
-                c2 = (kx[side, k] * xi) ** 2 / fl2
-                ksat[side, k] = kx[side, k] * (t * t * c2 + sat * (1.0 - c2))
+                c2 = (kx[pk] * xi) ** 2 / fl2
+                ksat[pk] = kx[pk] * (t * t * c2 + sat * (1.0 - c2))
             else:
-                ksat[side, k] = kx[side, k]
+                ksat[pk] = kx[pk]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -354,19 +359,19 @@ def wheelset_forces(
 
     cl = scr[0:3]
     cr = scr[3:6]
-    geo = scr[34:50].reshape((2, 2, 4))  # side, point, (sin d, cos d, y_c, r)
+    # flat scratch views (an array reshape costs a runtime call in numba): index 8 side + 4 point + j
+    geo = scr[34:50]  # (side, point) -> (sin d, cos d, y_c, r)
     for side in range(2):
         g = gl if side == 0 else gr
         sgn = 1.0 if side == 0 else -1.0
         for k in range(2):
+            pg = 8 * side + 4 * k
             o = 0 if k == 0 else T2
             d = g[o + T_DELTA]
-            geo[side, k, 0] = math.sin(d)
-            geo[side, k, 1] = math.cos(d)
-            geo[side, k, 2] = sgn * (b0 + g[o + T_SW])
-            geo[side, k, 3] = g[o + T_R]
-    gel = geo[0]
-    ger = geo[1]
+            geo[pg] = math.sin(d)
+            geo[pg + 1] = math.cos(d)
+            geo[pg + 2] = sgn * (b0 + g[o + T_SW])
+            geo[pg + 3] = g[o + T_R]
 
     # creep-free loads: split first at half the vertical load needed (a smooth start), then at the loads
     # of the creep-free solve with that split
@@ -377,8 +382,8 @@ def wheelset_forces(
     nl = 1.0
     nr = 1.0
     for _ in range(1):
-        _wheel_coeffs(gel, wal, 1.0, 0.0, 0.0, cl)
-        _wheel_coeffs(ger, war, -1.0, 0.0, 0.0, cr)
+        _wheel_coeffs(geo, 0, wal, 1.0, 0.0, 0.0, cl)
+        _wheel_coeffs(geo, 8, war, -1.0, 0.0, 0.0, cr)
         det = cl[0] * cr[2] - cr[0] * cl[2]
         nl = max((fz_ext * cr[2] - cr[0] * mx0) / det, 1.0)
         nr = max((cl[0] * mx0 - cl[2] * fz_ext) / det, 1.0)
@@ -389,12 +394,12 @@ def wheelset_forces(
     if war < 1.0 and war > 0.0:
         cnt[K_TWO_POINT] += 1
 
-    res = scr[6:34].reshape((2, 2, 7))  # side, point, (n, fx, fy, mz, xi, eta, spin)
-    ksat = scr[58:62].reshape((2, 2))  # saturated longitudinal stiffness of the last evaluation
+    res = scr[6:34]  # 14 side + 7 point + j: (n, fx, fy, mz, xi, eta, spin)
+    ksat = scr[58:62]  # 2 side + point: saturated longitudinal stiffness of the last evaluation
     # linear-theory longitudinal stiffness of each loaded point (Kalker: G a b C11; the validation law:
     # f11 times the load fraction): the start of the spin solve and its slope
-    kx = scr[50:54].reshape((2, 2))
-    kl = scr[54:58].reshape((2, 2))  # linear-theory lateral force scale, for the saturation ratio
+    kx = scr[50:54]  # 2 side + point
+    kl = scr[54:58]  # linear-theory lateral force scale, for the saturation ratio
     sum_rk = 0.0
     sum_r2k = 0.0
     for side in range(2):
@@ -402,26 +407,28 @@ def wheelset_forces(
         n = nl if side == 0 else nr
         wa = wal if side == 0 else war
         for k in range(2):
+            pg = 8 * side + 4 * k
+            pk = 2 * side + k
             o = 0 if k == 0 else T2
             w = wa if k == 0 else 1.0 - wa
-            kx[side, k] = 0.0
-            kl[side, k] = 0.0
+            kx[pk] = 0.0
+            kl[pk] = 0.0
             if w == 0.0 or n <= 0.0:
                 continue
             if law == LAW_LINEAR_CONST:
-                kx[side, k] = cdata[0] * w
-                kl[side, k] = cdata[1] * w
+                kx[pk] = cdata[0] * w
+                kl[pk] = cdata[1] * w
             else:
                 c13 = (w * n) ** (1.0 / 3.0)
                 a = g[o + T_A1] * c13
                 b = g[o + T_B1] * c13
                 if a > 0.0 and b > 0.0:
                     c11, c22, c23 = kalker_c123_nb(a / b, nu)
-                    kx[side, k] = G * a * b * c11
-                    kl[side, k] = G * a * b * c22
-            r = geo[side, k, 3]
-            sum_rk += r * kx[side, k] * (1.0 - geo[side, k, 2] * Om / V)
-            sum_r2k += r * r * kx[side, k]
+                    kx[pk] = G * a * b * c11
+                    kl[pk] = G * a * b * c22
+            r = geo[pg + 3]
+            sum_rk += r * kx[pk] * (1.0 - geo[pg + 2] * Om / V)
+            sum_r2k += r * r * kx[pk]
     fixed = P[Par.wheelset_spin] == SPIN_FIXED or sum_r2k <= 0.0
     # free spin (module docstring): the linear-theory root, one creep-law evaluation there, the final loads,
     # and a Newton step with the saturated slope, applied linearly, that closes sum r_i Fx_i = 0
@@ -441,24 +448,26 @@ def wheelset_forces(
             g = gl if side == 0 else gr
             sgn = 1.0 if side == 0 else -1.0
             for k in range(2):
-                fy = res[side, k, 2]
-                fz = sgn * fy * geo[side, k, 0]
+                pg = 8 * side + 4 * k
+                pr = 14 * side + 7 * k
+                fy = res[pr + 2]
+                fz = sgn * fy * geo[pg]
                 fz_c += fz
-                mx_c += geo[side, k, 2] * fz + geo[side, k, 3] * fy * geo[side, k, 1]
-        _wheel_coeffs(gel, wal, 1.0, 0.0, 0.0, cl)
-        _wheel_coeffs(ger, war, -1.0, 0.0, 0.0, cr)
+                mx_c += geo[pg + 2] * fz + geo[pg + 3] * fy * geo[pg + 1]
+        _wheel_coeffs(geo, 0, wal, 1.0, 0.0, 0.0, cl)
+        _wheel_coeffs(geo, 8, war, -1.0, 0.0, 0.0, cr)
         rz = fz_ext - fz_c
         rx = mx_ext - mx_c
         det = cl[0] * cr[2] - cr[0] * cl[2]
         Nl = (rz * cr[2] - cr[0] * rx) / det
         Nr = (cl[0] * rx - cl[2] * rz) / det
     else:
-        qla = res[0, 0, 2] / res[0, 0, 0] if res[0, 0, 0] > 0.0 else 0.0
-        qlb = res[0, 1, 2] / res[0, 1, 0] if res[0, 1, 0] > 0.0 else 0.0
-        qra = res[1, 0, 2] / res[1, 0, 0] if res[1, 0, 0] > 0.0 else 0.0
-        qrb = res[1, 1, 2] / res[1, 1, 0] if res[1, 1, 0] > 0.0 else 0.0
-        _wheel_coeffs(gel, wal, 1.0, qla, qlb, cl)
-        _wheel_coeffs(ger, war, -1.0, qra, qrb, cr)
+        qla = res[2] / res[0] if res[0] > 0.0 else 0.0
+        qlb = res[9] / res[7] if res[7] > 0.0 else 0.0
+        qra = res[16] / res[14] if res[14] > 0.0 else 0.0
+        qrb = res[23] / res[21] if res[21] > 0.0 else 0.0
+        _wheel_coeffs(geo, 0, wal, 1.0, qla, qlb, cl)
+        _wheel_coeffs(geo, 8, war, -1.0, qra, qrb, cr)
         det = cl[0] * cr[2] - cr[0] * cl[2]
         Nl = (fz_ext * cr[2] - cr[0] * mx_ext) / det
         Nr = (cl[0] * mx_ext - cl[2] * fz_ext) / det
@@ -472,19 +481,25 @@ def wheelset_forces(
         for side in range(2):
             s_ = sl if side == 0 else sr
             for k in range(2):
-                r = geo[side, k, 3]
-                Rf += r * s_ * res[side, k, 1]
-                Sf += r * r * s_ * ksat[side, k] / V
+                pg = 8 * side + 4 * k
+                pr = 14 * side + 7 * k
+                pk = 2 * side + k
+                r = geo[pg + 3]
+                Rf += r * s_ * res[pr + 1]
+                Sf += r * r * s_ * ksat[pk] / V
         if Sf > 0.0:
             dom = min(max(-Rf / Sf, -lim), lim)
             omega += dom
             for side in range(2):
                 for k in range(2):
-                    if res[side, k, 0] > 0.0:
-                        r = geo[side, k, 3]
-                        res[side, k, 1] += ksat[side, k] * r * dom / V
-                        res[side, k, 4] -= r * dom / V
-                        res[side, k, 6] -= (1.0 if side == 0 else -1.0) * dom * geo[side, k, 0] / V
+                    pg = 8 * side + 4 * k
+                    pr = 14 * side + 7 * k
+                    pk = 2 * side + k
+                    if res[pr] > 0.0:
+                        r = geo[pg + 3]
+                        res[pr + 1] += ksat[pk] * r * dom / V
+                        res[pr + 4] -= r * dom / V
+                        res[pr + 6] -= (1.0 if side == 0 else -1.0) * dom * geo[pg] / V
 
     # track-frame forces on the wheelset, per wheel summed over its points
     points = aux.shape[1] > N_AUX
@@ -506,15 +521,17 @@ def wheelset_forces(
         spins = 0.0
         mzw = 0.0
         for k in range(2):
+            pg = 8 * side + 4 * k
+            pr = 14 * side + 7 * k
             o = 0 if k == 0 else T2
             w = wa if k == 0 else 1.0 - wa
-            fx = res[side, k, 1] * s
-            fy = res[side, k, 2] * s
-            mz = res[side, k, 3] * s
+            fx = res[pr + 1] * s
+            fy = res[pr + 2] * s
+            mz = res[pr + 3] * s
             ni = w * Nw
-            sd = geo[side, k, 0]
-            cd = geo[side, k, 1]
-            yc = geo[side, k, 2]
+            sd = geo[pg]
+            cd = geo[pg + 1]
+            yc = geo[pg + 2]
             fyw += fy * cd - sgn * ni * sd
             fzw += sgn * fy * sd + ni * cd
             mzw += -yc * fx + mz * cd
@@ -523,9 +540,9 @@ def wheelset_forces(
                 pa[PA_N] = ni
                 pa[PA_A1] = g[o + T_A1]
                 pa[PA_B1] = g[o + T_B1]
-                pa[PA_XI] = res[side, k, 4]
-                pa[PA_ETA] = res[side, k, 5]
-                pa[PA_SPIN] = res[side, k, 6]
+                pa[PA_XI] = res[pr + 4]
+                pa[PA_ETA] = res[pr + 5]
+                pa[PA_SPIN] = res[pr + 6]
                 pa[PA_SW] = g[o + T_SW]
                 pa[PA_SR] = rail_s[2 * side + k]
                 pa[PA_FX] = fx
@@ -534,9 +551,9 @@ def wheelset_forces(
             fxs += fx
             fys += fy
             mzs += mz
-            xis += w * res[side, k, 4]
-            etas += w * res[side, k, 5]
-            spins += w * res[side, k, 6]
+            xis += w * res[pr + 4]
+            etas += w * res[pr + 5]
+            spins += w * res[pr + 6]
         # per-side sums, then added: the two sides enter symmetrically (mirror-exact arithmetic)
         Fy += fyw
         Mz += mzw
