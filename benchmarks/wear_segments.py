@@ -28,7 +28,7 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-PER_1E4_KM = 1e7  # metres in 10^4 km
+PER_1E4_KM = 1e7 * 1e3  # mm of depth per 10^4 km from a depth per metre run (m/m)
 WHEELS = ("w1 left", "w1 right", "w2 left", "w2 right", "w3 left", "w3 right", "w4 left", "w4 right")
 
 
