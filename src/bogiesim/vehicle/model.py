@@ -237,7 +237,7 @@ def _apply(Q, o, dx, dy, dz, fx, fy, fz):
 @njit(cache=True, error_model="numpy", inline="always")
 def _lookup(T, r0, r1, tmeta, y, out):
     """Linear interpolation of table rows r0..r1-1 at shift y (caller checks |y| <= y_max). ``T`` is the
-    table transposed, (shift, row) C-contiguous (inputs.build_inputs), so that one lookup reads two
+    table transposed, (shift, row) C-contiguous (inputs.kernel_table), so that one lookup reads two
     adjacent stretches of memory."""
     u = (y - tmeta[0]) / tmeta[1]
     n = int(tmeta[2])
