@@ -135,6 +135,8 @@ from .layout import (
 from .params import LAW_LINEAR_CONST, SPIN_FIXED, Par
 
 WR_SCRATCH = 62  # floats of scratch wheelset_forces needs
+N_GEO = 4  # scratch floats per contact point: sin d, cos d, y_c, r
+N_RES = 7  # per contact point: n, fx, fy, mz, xi, eta, spin
 SPIN_MAX_STEP = 0.01  # largest change of r0 omega / V per step of the spin solve
 
 
@@ -216,7 +218,7 @@ def _point_creep(law, cdata, ctab, cgrid, g, o, n, xi, eta, spin, mu, G, nu, est
 @njit(cache=True, error_model="numpy", inline="always")
 def _wheel_coeffs(geo, o, wa, sgn, qa, qb, out):
     """Per unit wheel normal load N: vertical force, lateral force and roll moment about the axle
-    (out[0:3]) of a wheel whose points a, b (geo[o + 4 k : o + 4 k + 4] = sin d, cos d, y_c, r) carry
+    (out[0:3]) of a wheel whose points a, b (geo[o + N_GEO k :][:N_GEO] = sin d, cos d, y_c, r) carry
     fractions wa, 1 - wa of N, with per-unit-load lateral creep forces qa, qb (contact frame); sgn = +1
     left, -1 right."""
     z = 0.0
@@ -227,7 +229,7 @@ def _wheel_coeffs(geo, o, wa, sgn, qa, qb, out):
         if w == 0.0:
             continue
         q = qa if k == 0 else qb
-        pg = o + 4 * k
+        pg = o + N_GEO * k
         sd = geo[pg]
         cd = geo[pg + 1]
         fz = cd + sgn * q * sd
@@ -262,9 +264,9 @@ def _evaluate(inp, law, geo, gl, gr, nl, nr, wal, war, omega, V, Om, ydot, phido
         n = nl if side == 0 else nr
         wa = wal if side == 0 else war
         for k in range(2):
-            pg = 8 * side + 4 * k
-            pr = 14 * side + 7 * k
             pk = 2 * side + k
+            pg = N_GEO * pk
+            pr = N_RES * pk
             o = 0 if k == 0 else T2
             w = wa if k == 0 else 1.0 - wa
             sd = geo[pg]
@@ -359,13 +361,15 @@ def wheelset_forces(
 
     cl = scr[0:3]
     cr = scr[3:6]
-    # flat scratch views (an array reshape costs a runtime call in numba): index 8 side + 4 point + j
-    geo = scr[34:50]  # (side, point) -> (sin d, cos d, y_c, r)
+    # flat scratch views (an array reshape costs a runtime call in numba), indexed by pk = 2 side + point:
+    # geo[N_GEO pk + j], res[N_RES pk + j], kx[pk], kl[pk], ksat[pk]
+    geo = scr[34:50]  # (sin d, cos d, y_c, r) per point
     for side in range(2):
         g = gl if side == 0 else gr
         sgn = 1.0 if side == 0 else -1.0
         for k in range(2):
-            pg = 8 * side + 4 * k
+            pk = 2 * side + k
+            pg = N_GEO * pk
             o = 0 if k == 0 else T2
             d = g[o + T_DELTA]
             geo[pg] = math.sin(d)
@@ -383,7 +387,7 @@ def wheelset_forces(
     nr = 1.0
     for _ in range(1):
         _wheel_coeffs(geo, 0, wal, 1.0, 0.0, 0.0, cl)
-        _wheel_coeffs(geo, 8, war, -1.0, 0.0, 0.0, cr)
+        _wheel_coeffs(geo, 2 * N_GEO, war, -1.0, 0.0, 0.0, cr)
         det = cl[0] * cr[2] - cr[0] * cl[2]
         nl = max((fz_ext * cr[2] - cr[0] * mx0) / det, 1.0)
         nr = max((cl[0] * mx0 - cl[2] * fz_ext) / det, 1.0)
@@ -394,11 +398,11 @@ def wheelset_forces(
     if war < 1.0 and war > 0.0:
         cnt[K_TWO_POINT] += 1
 
-    res = scr[6:34]  # 14 side + 7 point + j: (n, fx, fy, mz, xi, eta, spin)
-    ksat = scr[58:62]  # 2 side + point: saturated longitudinal stiffness of the last evaluation
+    res = scr[6:34]  # (n, fx, fy, mz, xi, eta, spin) per point
+    ksat = scr[58:62]  # saturated longitudinal stiffness of the last evaluation
     # linear-theory longitudinal stiffness of each loaded point (Kalker: G a b C11; the validation law:
     # f11 times the load fraction): the start of the spin solve and its slope
-    kx = scr[50:54]  # 2 side + point
+    kx = scr[50:54]
     kl = scr[54:58]  # linear-theory lateral force scale, for the saturation ratio
     sum_rk = 0.0
     sum_r2k = 0.0
@@ -407,8 +411,8 @@ def wheelset_forces(
         n = nl if side == 0 else nr
         wa = wal if side == 0 else war
         for k in range(2):
-            pg = 8 * side + 4 * k
             pk = 2 * side + k
+            pg = N_GEO * pk
             o = 0 if k == 0 else T2
             w = wa if k == 0 else 1.0 - wa
             kx[pk] = 0.0
@@ -448,14 +452,15 @@ def wheelset_forces(
             g = gl if side == 0 else gr
             sgn = 1.0 if side == 0 else -1.0
             for k in range(2):
-                pg = 8 * side + 4 * k
-                pr = 14 * side + 7 * k
+                pk = 2 * side + k
+                pg = N_GEO * pk
+                pr = N_RES * pk
                 fy = res[pr + 2]
                 fz = sgn * fy * geo[pg]
                 fz_c += fz
                 mx_c += geo[pg + 2] * fz + geo[pg + 3] * fy * geo[pg + 1]
         _wheel_coeffs(geo, 0, wal, 1.0, 0.0, 0.0, cl)
-        _wheel_coeffs(geo, 8, war, -1.0, 0.0, 0.0, cr)
+        _wheel_coeffs(geo, 2 * N_GEO, war, -1.0, 0.0, 0.0, cr)
         rz = fz_ext - fz_c
         rx = mx_ext - mx_c
         det = cl[0] * cr[2] - cr[0] * cl[2]
@@ -463,11 +468,11 @@ def wheelset_forces(
         Nr = (cl[0] * rx - cl[2] * rz) / det
     else:
         qla = res[2] / res[0] if res[0] > 0.0 else 0.0
-        qlb = res[9] / res[7] if res[7] > 0.0 else 0.0
-        qra = res[16] / res[14] if res[14] > 0.0 else 0.0
-        qrb = res[23] / res[21] if res[21] > 0.0 else 0.0
+        qlb = res[N_RES + 2] / res[N_RES] if res[N_RES] > 0.0 else 0.0
+        qra = res[2 * N_RES + 2] / res[2 * N_RES] if res[2 * N_RES] > 0.0 else 0.0
+        qrb = res[3 * N_RES + 2] / res[3 * N_RES] if res[3 * N_RES] > 0.0 else 0.0
         _wheel_coeffs(geo, 0, wal, 1.0, qla, qlb, cl)
-        _wheel_coeffs(geo, 8, war, -1.0, qra, qrb, cr)
+        _wheel_coeffs(geo, 2 * N_GEO, war, -1.0, qra, qrb, cr)
         det = cl[0] * cr[2] - cr[0] * cl[2]
         Nl = (fz_ext * cr[2] - cr[0] * mx_ext) / det
         Nr = (cl[0] * mx_ext - cl[2] * fz_ext) / det
@@ -481,9 +486,9 @@ def wheelset_forces(
         for side in range(2):
             s_ = sl if side == 0 else sr
             for k in range(2):
-                pg = 8 * side + 4 * k
-                pr = 14 * side + 7 * k
                 pk = 2 * side + k
+                pg = N_GEO * pk
+                pr = N_RES * pk
                 r = geo[pg + 3]
                 Rf += r * s_ * res[pr + 1]
                 Sf += r * r * s_ * ksat[pk] / V
@@ -492,9 +497,9 @@ def wheelset_forces(
             omega += dom
             for side in range(2):
                 for k in range(2):
-                    pg = 8 * side + 4 * k
-                    pr = 14 * side + 7 * k
                     pk = 2 * side + k
+                    pg = N_GEO * pk
+                    pr = N_RES * pk
                     if res[pr] > 0.0:
                         r = geo[pg + 3]
                         res[pr + 1] += ksat[pk] * r * dom / V
@@ -521,8 +526,9 @@ def wheelset_forces(
         spins = 0.0
         mzw = 0.0
         for k in range(2):
-            pg = 8 * side + 4 * k
-            pr = 14 * side + 7 * k
+            pk = 2 * side + k
+            pg = N_GEO * pk
+            pr = N_RES * pk
             o = 0 if k == 0 else T2
             w = wa if k == 0 else 1.0 - wa
             fx = res[pr + 1] * s
